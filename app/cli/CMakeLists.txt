@@ -1,0 +1,8 @@
+# aeos: the headless command-line tool. A thin shell over aeos_core.
+add_executable(aeos
+  main.cpp
+  cmd_generate.cpp
+  cmd_inspect.cpp
+)
+target_link_libraries(aeos PRIVATE aeos_core CLI11::CLI11)
+set_target_properties(aeos PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,31 @@
+# aeos_core: geometry, weather, scenario and instance I/O. No GL, no GUI, no torch.
+add_library(aeos_core STATIC
+  geometry/orbit.cpp
+  geometry/frames.cpp
+  geometry/attitude.cpp
+  geometry/transition.cpp
+  geometry/gsd.cpp
+  geometry/visibility.cpp
+  weather/strip_frame.cpp
+  weather/polygon.cpp
+  weather/clouds.cpp
+  weather/turbulence.cpp
+  weather/normal.cpp
+  scenario/scenario.cpp
+  scenario/scenario_json.cpp
+  scenario/instance.cpp
+  scenario/placement.cpp
+  scenario/instance_json.cpp
+  scenario/json_reader.cpp
+  scenario/instance_stats.cpp
+  io/files.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
+)
+
+# The default scenario is compiled into the library so `aeos` works without any file.
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.json AEOS_DEFAULT_SCENARIO_JSON)
+configure_file(scenario/embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.json)
+
+target_include_directories(aeos_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aeos_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
