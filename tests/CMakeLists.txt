@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(aeos_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE aeos_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    AEOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AEOS_BINARY="$<TARGET_FILE:aeos>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+aeos_test(geometry_tests
+  geometry/orbit_test.cpp geometry/attitude_test.cpp geometry/transition_test.cpp
+  geometry/gsd_test.cpp geometry/visibility_test.cpp)
+aeos_test(weather_tests
+  weather/polygon_test.cpp weather/clouds_test.cpp weather/turbulence_test.cpp weather/strip_frame_test.cpp)
+aeos_test(scenario_tests
+  scenario/scenario_test.cpp scenario/bad_input_test.cpp scenario/instance_test.cpp)
+aeos_test(cli_tests cli/cli_test.cpp)
+add_dependencies(cli_tests aeos)
+
+if(AEOS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(aeos_bench bench/bench_generate.cpp)
+  target_link_libraries(aeos_bench PRIVATE aeos_core benchmark::benchmark benchmark::benchmark_main)
+  set_target_properties(aeos_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
