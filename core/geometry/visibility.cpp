@@ -89,7 +89,8 @@ std::vector<double> candidate_times_s(const Window& w, double observation_durati
   if (k < 1 || last_start < w.start_s) return times;
   if (k == 1) return {0.5 * (w.start_s + last_start)};
   times.reserve(static_cast<size_t>(k));
-  for (int i = 0; i < k; ++i) times.push_back(w.start_s + (last_start - w.start_s) * i / (k - 1));
+  for (int i = 0; i < k - 1; ++i) times.push_back(w.start_s + (last_start - w.start_s) * i / (k - 1));
+  times.push_back(last_start);  // exactly ew - d, not a rounding away from it
   return times;
 }
 

@@ -20,7 +20,7 @@ struct CloudParams {
   double altitude_km = 10.0;   ///< h_clouds (Table I)
   double cell_km = 2.0;        ///< l_clouds (Table I)
   double p_clouds = 0.4;       ///< P_clouds, fraction of cloudy cells (Table I: 0.4 or 0.6)
-  double cluster_km = 8.0;     ///< lattice spacing of the field: typical cloud diameter
+  double cluster_km = 20.0;    ///< lattice spacing of the field: typical cloud diameter
   bool operator==(const CloudParams&) const = default;
 };
 

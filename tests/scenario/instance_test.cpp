@@ -45,6 +45,17 @@ TEST(Instance, JsonRoundTripIsExact) {
   EXPECT_EQ(instance_to_text(b), text);
 }
 
+TEST(Instance, JsonRoundTripHoldsAcrossCasesSeedsAndK) {
+  for (int k = 1; k <= 4; ++k) {
+    Scenario s = case_scenario(k);
+    s.targets.candidates_per_window = 2 + k;
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+      const Instance a = generate_instance(s, 60, seed);
+      EXPECT_EQ(instance_from_json(parse_json_text(instance_to_text(a), "mem"), "mem"), a) << k << " " << seed;
+    }
+  }
+}
+
 TEST(Instance, WindowsFallInTableIRangeAndSpanTheObservationPeriod) {
   for (int k = 1; k <= 4; ++k) {
     const Scenario s = case_scenario(k);
