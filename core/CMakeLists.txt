@@ -19,6 +19,14 @@ add_library(aeos_core STATIC
   scenario/json_reader.cpp
   scenario/instance_stats.cpp
   io/files.cpp
+  schedule/graph.cpp
+  schedule/environment.cpp
+  schedule/check.cpp
+  schedule/metrics.cpp
+  schedule/baselines.cpp
+  schedule/greedy.cpp
+  schedule/exact.cpp
+  schedule/schedulers.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 

@@ -16,6 +16,7 @@ aeos_test(weather_tests
   weather/polygon_test.cpp weather/clouds_test.cpp weather/turbulence_test.cpp weather/strip_frame_test.cpp)
 aeos_test(scenario_tests
   scenario/scenario_test.cpp scenario/bad_input_test.cpp scenario/instance_test.cpp)
+aeos_test(schedule_tests schedule/schedulers_test.cpp schedule/environment_test.cpp)
 aeos_test(cli_tests cli/cli_test.cpp)
 add_dependencies(cli_tests aeos)
 

@@ -39,8 +39,8 @@ std::optional<std::string> find_error_in_scenario(const Scenario& s) {
   c.range("orbit.inclination_deg", s.orbit.inclination_deg, 0.0, 180.0, false, false, "deg");
   c.range("orbit.raan_deg", s.orbit.raan_deg, -360.0, 360.0, false, false, "deg");
   c.range("orbit.arg_latitude0_deg", s.orbit.arg_latitude0_deg, -360.0, 360.0, false, false, "deg");
-  c.range("observation_period_s", s.observation_period_s, 0.0, 0.5 * orbit_period_s(s.orbit.altitude_km), true,
-          false, "s, positive and at most half an orbit so that each target has one pass");
+  c.range("observation_period_s", s.observation_period_s, 0.0, 0.9 * orbit_period_s(s.orbit.altitude_km), true,
+          false, "s, positive and at most 0.9 orbits so that each target has one pass");
   c.range("targets.side_km", s.targets.side_km, 0.0, 100.0, true, false, "km");
   c.range("targets.observation_duration_s", s.targets.observation_duration_s, 0.0, 60.0, true, false, "s");
   c.range("targets.candidates_per_window", s.targets.candidates_per_window, 1, 64, false, false, "count K");

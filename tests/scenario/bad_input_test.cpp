@@ -65,8 +65,8 @@ INSTANTIATE_TEST_SUITE_P(
              "key 'format': 'aeos-scenario/2' is not a format this build reads (expected 'aeos-scenario/1')"},
         Case{"clouds_not_object.json", "key 'clouds': expected an object, got a number"},
         Case{"period_too_long.json",
-             "key 'observation_period_s': 4000 is outside (0, 2896.172539] (s, positive and at most half an orbit "
-             "so that each target has one pass)"},
+             "key 'observation_period_s': 6000 is outside (0, 5213.11057] (s, positive and at most 0.9 orbits so "
+             "that each target has one pass)"},
         Case{"top_level_array.json", "the top level: expected an object, got an array"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string name = info.param.file;

@@ -1,0 +1,40 @@
+// Every scheduler behind one interface: a name, and a function from an instance (and its graph)
+// to a schedule. The baselines of Sec. VI, a weather-aware greedy reference, and the exact optimum.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/schedule/graph.hpp"
+#include "core/schedule/schedule.hpp"
+
+namespace aeos {
+
+struct SchedulerOptions {
+  double time_limit_s = 60.0;  ///< `exact`: past this, return the best schedule with bound and gap
+  long long max_labels = 50'000'000;  ///< `exact`: memory guard (about 40 bytes a label)
+};
+
+/// MaxResolution (Sec. VI): each target only at the middle of its window (its sharpest view);
+/// targets are inserted in order of that sharpness, best first, wherever they fit into the
+/// time-ordered sequence. Weather is ignored when choosing.
+Schedule schedule_max_resolution(const SchedulingGraph& graph);
+
+/// MaxTargets (Sec. VI, after Pralet & Verfaillie 2013): targets in ascending order of window
+/// start, each captured at the earliest feasible time in its window (any time, not only the
+/// candidate nodes) or skipped. Resolution and weather are ignored when choosing.
+Schedule schedule_max_targets(const SchedulingGraph& graph);
+
+/// Weather-aware greedy reference: from the last observation, take the available node with the
+/// largest profit per second consumed (waiting + slew + capture); never a node of profit 0.
+Schedule schedule_greedy(const SchedulingGraph& graph);
+
+/// The optimum of eq. (4) over the candidate nodes (see exact.cpp).
+Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& options = {});
+
+/// Names accepted by run_scheduler, in display order.
+const std::vector<std::string>& scheduler_names();
+
+/// Runs a scheduler by name; throws InputError for an unknown name (listing the known ones).
+Schedule run_scheduler(const std::string& name, const SchedulingGraph& graph, const SchedulerOptions& options = {});
+
+}  // namespace aeos
