@@ -27,13 +27,20 @@ add_library(aeos_core STATIC
   schedule/greedy.cpp
   schedule/exact.cpp
   schedule/schedulers.cpp
+  schedule/schedule_json.cpp
+  eval/evaluation.cpp
+  eval/summary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 
-# The default scenario is compiled into the library so `aeos` works without any file.
-file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.json AEOS_DEFAULT_SCENARIO_JSON)
+# The default scenario and the paper's four cases are compiled into the library so `aeos` works
+# without any file at hand.
+foreach(name default case1 case2 case3 case4)
+  string(TOUPPER ${name} upper)
+  file(READ ${PROJECT_SOURCE_DIR}/scenarios/${name}.json AEOS_${upper}_SCENARIO_JSON)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/${name}.json)
+endforeach()
 configure_file(scenario/embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.json)
 
 target_include_directories(aeos_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeos_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

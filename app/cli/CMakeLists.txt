@@ -3,6 +3,9 @@ add_executable(aeos
   main.cpp
   cmd_generate.cpp
   cmd_inspect.cpp
+  cmd_schedule.cpp
+  cmd_evaluate.cpp
 )
-target_link_libraries(aeos PRIVATE aeos_core CLI11::CLI11)
+find_package(OpenMP REQUIRED)
+target_link_libraries(aeos PRIVATE aeos_core CLI11::CLI11 OpenMP::OpenMP_CXX)
 set_target_properties(aeos PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

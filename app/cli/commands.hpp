@@ -9,5 +9,8 @@ using Runner = std::function<int()>;
 
 Runner add_generate(CLI::App& app);
 Runner add_inspect(CLI::App& app);
+Runner add_schedule(CLI::App& app);
+Runner add_check(CLI::App& app);
+Runner add_evaluate(CLI::App& app);
 
 }  // namespace aeos::cli

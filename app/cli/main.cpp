@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   };
   add(aeos::cli::add_generate);
   add(aeos::cli::add_inspect);
+  add(aeos::cli::add_schedule);
+  add(aeos::cli::add_check);
+  add(aeos::cli::add_evaluate);
 
   try {
     app.parse(argc, argv);

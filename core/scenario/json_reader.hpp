@@ -17,6 +17,8 @@ class JsonObjectReader {
  public:
   /// path is the key path of this object ("" at the top level).
   JsonObjectReader(const Json& object, std::string file, std::string path);
+  /// The reader keeps a reference: a temporary would dangle.
+  JsonObjectReader(Json&& object, std::string file, std::string path) = delete;
 
   double number(const char* key);
   int64_t integer(const char* key, int64_t lo, int64_t hi);

@@ -110,3 +110,14 @@ Scenario default_scenario() {
 }
 
 }  // namespace aeos
+
+namespace aeos {
+
+Scenario case_scenario(int case_id) {
+  const std::string text(embedded_case_scenario_json(case_id));
+  if (text.empty()) throw InputError("case " + std::to_string(case_id) + " does not exist (the paper's cases are 1..4)");
+  const std::string name = "<embedded scenario case" + std::to_string(case_id) + ">";
+  return scenario_from_json(parse_json_text(text, name), name);
+}
+
+}  // namespace aeos

@@ -22,4 +22,7 @@ Scenario load_scenario_file(const std::string& path);
 /// The embedded default scenario (scenarios/default.json at build time).
 Scenario default_scenario();
 
+/// The paper's test case K = 1..4 (scenarios/caseK.json at build time). Throws InputError otherwise.
+Scenario case_scenario(int case_id);
+
 }  // namespace aeos

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <vector>
 
 namespace {
 
@@ -125,6 +127,117 @@ TEST_F(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(run("--help").code, 0);
   EXPECT_EQ(run("generate --help").code, 0);
   EXPECT_EQ(run("--version").code, 0);
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<std::string> rows_without_time(const fs::path& csv) {
+  std::vector<std::string> rows;
+  std::istringstream in(slurp(csv));
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(line.substr(0, line.rfind(',')));  // drop time_s
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+TEST_F(Cli, ScheduleWritesJsonAndCsvAndCheckAcceptsIt) {
+  const std::string inst = (dir / "inst.json").string();
+  ASSERT_EQ(run("generate --scenario " + std::string(AEOS_SOURCE_DIR) + "/scenarios/case4.json --n 60 --seed 2 -o " +
+                inst).code, 0);
+  for (const char* algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
+    const std::string out = (dir / (std::string(algo) + ".json")).string();
+    const RunResult r = run("schedule " + inst + " --algo " + algo + " -o " + out + " --csv " + out + ".csv");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("% of it"), std::string::npos) << r.out;
+    EXPECT_NE(slurp(out).find("\"format\": \"aeos-schedule/1\""), std::string::npos);
+    EXPECT_EQ(slurp(out + ".csv").rfind("index,target,node,t_s,roll_deg", 0), 0u);
+    const RunResult c = run("check " + inst + " " + out);
+    EXPECT_EQ(c.code, 0) << c.out;
+    EXPECT_NE(c.out.find("feasible"), std::string::npos);
+  }
+}
+
+TEST_F(Cli, ScheduleAndCheckRefuseBadInput) {
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  ASSERT_EQ(run("generate --n 20 --seed 1 -o " + a).code, 0);
+  ASSERT_EQ(run("generate --n 20 --seed 2 -o " + b).code, 0);
+  const RunResult unknown = run("schedule " + a + " --algo dijkstra -o " + (dir / "s.json").string());
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(unknown.out, "aeos: error: unknown algorithm 'dijkstra' (known: max-resolution, max-targets, greedy, exact)\n");
+  EXPECT_FALSE(fs::exists(dir / "s.json"));
+  ASSERT_EQ(run("schedule " + a + " --algo exact -o " + (dir / "s.json").string()).code, 0);
+  const RunResult other = run("check " + b + " " + (dir / "s.json").string());
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.out.find("key 'instance.fingerprint': this schedule belongs to another instance"), std::string::npos)
+      << other.out;
+  // An instance file of a future format version.
+  std::string text = slurp(a);
+  text.replace(text.find("aeos-instance/1"), 15, "aeos-instance/2");
+  std::ofstream(dir / "v2.json") << text;
+  const RunResult v2 = run("schedule " + (dir / "v2.json").string() + " --algo greedy -o " + (dir / "t.json").string());
+  EXPECT_EQ(v2.code, 2);
+  EXPECT_NE(v2.out.find("'aeos-instance/2' is not a format this build reads"), std::string::npos) << v2.out;
+  EXPECT_FALSE(fs::exists(dir / "t.json"));
+  // A schedule whose capture was moved is caught by the independent check: exit 1.
+  std::string s = slurp(dir / "s.json");
+  const size_t p = s.find("\"t_s\": ") + 7;
+  s.insert(p, "1");
+  std::ofstream(dir / "moved.json") << s;
+  const RunResult moved = run("check " + a + " " + (dir / "moved.json").string());
+  EXPECT_EQ(moved.code, 1) << moved.out;
+}
+
+TEST_F(Cli, EvaluateRefusesBadOptions) {
+  const std::string out = (dir / "ev").string();
+  const RunResult shard = run("evaluate --instances 2 --shard 3/2 -o " + out);
+  EXPECT_EQ(shard.code, 2);
+  EXPECT_EQ(shard.out, "aeos: error: --shard 3/2: expected K/M with 1 <= K <= M\n");
+  const RunResult algo = run("evaluate --instances 2 --algos greedy,magic -o " + out);
+  EXPECT_EQ(algo.code, 2);
+  EXPECT_NE(algo.out.find("--algos: unknown algorithm 'magic'"), std::string::npos);
+  EXPECT_EQ(run("evaluate --instances 2 --cases 5 -o " + out).code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  std::ofstream(dir / "file") << "x";
+  const RunResult unwritable = run("evaluate --instances 2 -o " + (dir / "file" / "sub").string());
+  EXPECT_EQ(unwritable.code, 2);
+  EXPECT_NE(unwritable.out.find("cannot create the output folder"), std::string::npos) << unwritable.out;
+}
+
+TEST_F(Cli, EvaluateResumesAfterSigkillWithoutLosingOrDoublingInstances) {
+  const std::string args = "evaluate --cases 2,4 --sizes 100 --instances 150 --algos max-resolution,greedy,exact ";
+  const fs::path whole = dir / "whole", cut = dir / "cut";
+  ASSERT_EQ(run(args + "-o " + whole.string()).code, 0);
+  // Start the same run, kill it hard mid-way, then resume it.
+  const std::string cmd = std::string(AEOS_BINARY) + " " + args + "--threads 1 -o " + cut.string() +
+                          " 2>/dev/null & pid=$!; sleep 0.4; kill -9 $pid; wait $pid";
+  ASSERT_NE(std::system(cmd.c_str()), -1);
+  const size_t lines_after_kill = rows_without_time(cut / "results.csv").size();
+  EXPECT_GT(lines_after_kill, 1u) << "the run was killed before it finished any instance";
+  EXPECT_LT(lines_after_kill, 1u + 300u * 3u) << "the run finished before it was killed";
+  const RunResult resumed = run(args + "-o " + cut.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("resuming"), std::string::npos);
+  EXPECT_EQ(rows_without_time(cut / "results.csv"), rows_without_time(whole / "results.csv"));
+  EXPECT_TRUE(fs::exists(cut / "summary.md"));
+  // Resuming with other options is refused.
+  EXPECT_EQ(run("evaluate --cases 2 --sizes 100 --instances 150 -o " + cut.string()).code, 2);
+}
+
+TEST_F(Cli, ShardsMergeIntoTheSameResultsAsOneRun) {
+  const std::string args = "evaluate --cases 1,3 --sizes 30,50 --instances 6 ";
+  ASSERT_EQ(run(args + "-o " + (dir / "one").string()).code, 0);
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(run(args + "--shard " + std::to_string(k) + "/3 -o " + (dir / "many").string()).code, 0);
+  const RunResult m = run("evaluate --merge -o " + (dir / "many").string());
+  ASSERT_EQ(m.code, 0) << m.out;
+  EXPECT_EQ(rows_without_time(dir / "many" / "results.csv"), rows_without_time(dir / "one" / "results.csv"));
+  // A missing shard is reported, not silently summarised.
+  fs::remove(dir / "many" / "results-2-of-3.csv");
+  const RunResult gap = run("evaluate --merge -o " + (dir / "many").string());
+  EXPECT_EQ(gap.code, 2);
+  EXPECT_NE(gap.out.find("instances are missing from the shards"), std::string::npos) << gap.out;
 }
 
 }  // namespace
