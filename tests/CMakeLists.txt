@@ -22,7 +22,7 @@ add_dependencies(cli_tests aeos)
 
 if(AEOS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(aeos_bench bench/bench_generate.cpp)
+  add_executable(aeos_bench bench/bench_generate.cpp bench/bench_schedule.cpp)
   target_link_libraries(aeos_bench PRIVATE aeos_core benchmark::benchmark benchmark::benchmark_main)
   set_target_properties(aeos_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()

@@ -120,7 +120,7 @@ std::string eval_summary_markdown(const std::vector<EvalRow>& rows, const EvalCo
   for (int k : c.cases)
     for (const std::string& a : c.algos)
       for (const std::string& b : baselines) {
-        if (a == b) continue;
+        if (std::find(baselines.begin(), baselines.end(), a) != baselines.end()) continue;
         const auto ia = by_case.find({k, a}), ib = by_case.find({k, b});
         if (ia == by_case.end() || ib == by_case.end()) continue;
         const Group &ga = ia->second, &gb = ib->second;

@@ -42,3 +42,17 @@ TEST(Transition, Eq2SumsAbsoluteDifferences) {
 
 }  // namespace
 }  // namespace aeos
+
+namespace aeos {
+namespace {
+
+// The scheduling layer relies on this (docs/model.md, section 13): with eq. (2) a metric, a
+// subadditive eq. (1) makes the graph's edges transitive.
+TEST(Transition, Eq1IsSubadditive) {
+  for (double a = 0.0; a <= 200.0; a += 0.25)
+    for (double b = a; b <= 200.0; b += 0.25)
+      ASSERT_LE(transition_time_s(a + b), transition_time_s(a) + transition_time_s(b)) << a << " " << b;
+}
+
+}  // namespace
+}  // namespace aeos
