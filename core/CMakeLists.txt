@@ -44,3 +44,23 @@ configure_file(scenario/embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/em
 
 target_include_directories(aeos_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeos_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# aeos_learn: the learned scheduler, the only library that sees torch headers.
+find_package(Torch REQUIRED)
+add_library(aeos_learn STATIC
+  learn/network.cpp
+  learn/batch.cpp
+  learn/model_file.cpp
+  learn/dqn_train.cpp
+  learn/dqn_policy.cpp
+)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE AEOS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT AEOS_GIT_COMMIT)
+  set(AEOS_GIT_COMMIT unknown)
+endif()
+target_compile_definitions(aeos_learn PRIVATE AEOS_GIT_COMMIT="${AEOS_GIT_COMMIT}"
+                                              AEOS_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Torch's headers trip -Wpedantic/-Wextra; keep our warnings for our code only where possible.
+target_compile_options(aeos_learn PRIVATE -Wno-unused-parameter)
+target_link_libraries(aeos_learn PUBLIC aeos_core PRIVATE ${TORCH_LIBRARIES})

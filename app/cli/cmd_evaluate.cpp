@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 Json config_to_json(const EvalConfig& c) {
   return {{"format", "aeos-evaluation/1"}, {"cases", c.cases},           {"sizes", c.sizes},
           {"instances", c.instances},       {"algos", c.algos},           {"time_limit_s", c.time_limit_s},
-          {"slew_power_w", c.slew_power_w}};
+          {"slew_power_w", c.slew_power_w}, {"model", c.model_path}};
 }
 
 // A results folder belongs to one configuration: resuming or merging with another is refused.
@@ -71,6 +71,7 @@ EvalConfig read_config(const fs::path& dir) {
   }
   c.time_limit_s = r.number("time_limit_s");
   c.slew_power_w = r.number("slew_power_w");
+  c.model_path = r.string("model");
   r.finish();
   if (auto e = find_error_in_eval_config(c)) throw InputError(file + ": " + *e);
   return c;
@@ -229,6 +230,7 @@ Runner add_evaluate(CLI::App& app) {
       "max-resolution,max-targets,greedy,exact");
   sub->add_option("--time-limit", opt->config.time_limit_s, "exact: seconds per instance")->default_val(60.0);
   sub->add_option("--slew-power", opt->config.slew_power_w, "Power while slewing, W")->default_val(100.0);
+  sub->add_option("--model", opt->config.model_path, "dqn: model file (default: the shipped N = 40 model)");
   sub->add_option("-o,--output", opt->output, "Results folder")->required();
   sub->add_option("--shard", opt->shard, "Run only slice K of M (K/M, 1-based), e.g. a job array's task");
   sub->add_flag("--merge", opt->merge, "Join the shard files of the folder into results.csv and summary.md");

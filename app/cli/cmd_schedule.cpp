@@ -14,7 +14,7 @@ namespace aeos::cli {
 
 Runner add_schedule(CLI::App& app) {
   struct Options {
-    std::string input, output, csv, algo;
+    std::string input, output, csv, algo, model;
     double time_limit_s = 60.0, slew_power_w = 100.0;
   };
   auto opt = std::make_shared<Options>();
@@ -28,6 +28,7 @@ Runner add_schedule(CLI::App& app) {
   sub->add_option("--time-limit", opt->time_limit_s, "exact: seconds before it returns its best with a bound")
       ->default_val(60.0)
       ->check(CLI::PositiveNumber);
+  sub->add_option("--model", opt->model, "dqn: model file (default: the shipped N = 40 model)");
   sub->add_option("--slew-power", opt->slew_power_w, "Power drawn while slewing, W (energy metrics)")
       ->default_val(100.0)
       ->check(CLI::PositiveNumber);
@@ -36,6 +37,7 @@ Runner add_schedule(CLI::App& app) {
     const SchedulingGraph graph(inst);
     SchedulerOptions so;
     so.time_limit_s = opt->time_limit_s;
+    so.model_path = opt->model;
     const Schedule s = run_scheduler(opt->algo, graph, so);
     // The optimum for "% of optimum": exact itself, or a run of it (milliseconds at these sizes).
     const Schedule best = opt->algo == "exact" ? s : schedule_exact(graph, so);

@@ -67,6 +67,7 @@ std::vector<EvalRow> evaluate_task(const EvalTask& task, const EvalConfig& c) {
   const SchedulingGraph graph(inst);
   SchedulerOptions so;
   so.time_limit_s = c.time_limit_s;
+  so.model_path = c.model_path;
   const Schedule exact = schedule_exact(graph, so);
   std::optional<double> optimum;
   if (exact.report.proven_optimal) optimum = exact.total_profit();

@@ -18,6 +18,7 @@ struct EvalConfig {
   std::vector<std::string> algos{"max-resolution", "max-targets", "greedy", "exact"};
   double time_limit_s = 60.0;   ///< for `exact` (also used for the optimum of every instance)
   double slew_power_w = 100.0;
+  std::string model_path;       ///< for `dqn` (empty: the shipped default)
   bool operator==(const EvalConfig&) const = default;
 };
 

@@ -1,6 +1,7 @@
 // Every scheduler behind one interface: a name, and a function from an instance (and its graph)
 // to a schedule. The baselines of Sec. VI, a weather-aware greedy reference, and the exact optimum.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace aeos {
 struct SchedulerOptions {
   double time_limit_s = 60.0;  ///< `exact`: past this, return the best schedule with bound and gap
   long long max_labels = 50'000'000;  ///< `exact`: memory guard (about 40 bytes a label)
+  std::string model_path;             ///< `dqn`: model file (empty: the shipped default)
 };
 
 /// MaxResolution (Sec. VI): each target only at the middle of its window (its sharpest view);
@@ -31,8 +33,13 @@ Schedule schedule_greedy(const SchedulingGraph& graph);
 /// The optimum of eq. (4) over the candidate nodes (see exact.cpp).
 Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& options = {});
 
-/// Names accepted by run_scheduler, in display order.
-const std::vector<std::string>& scheduler_names();
+/// Names accepted by run_scheduler, in display order (built-ins, then registered ones).
+std::vector<std::string> scheduler_names();
+
+/// Adds a scheduler defined outside this module (the learned one lives in core/learn, which
+/// depends on this module, not the other way round).
+using SchedulerFn = std::function<Schedule(const SchedulingGraph&, const SchedulerOptions&)>;
+void register_scheduler(const std::string& name, SchedulerFn fn);
 
 /// Runs a scheduler by name; throws InputError for an unknown name (listing the known ones).
 Schedule run_scheduler(const std::string& name, const SchedulingGraph& graph, const SchedulerOptions& options = {});

@@ -16,6 +16,8 @@ class Rng {
   double uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+  /// The engine itself, for saving and restoring its state (operator<< / >>).
+  std::mt19937_64& engine() { return engine_; }
 
  private:
   std::mt19937_64 engine_;

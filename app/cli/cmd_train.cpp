@@ -1,0 +1,51 @@
+// aeos train: Algorithm 1 on random case-1 instances, with a progress bar, a loss CSV, resumable
+// checkpoints, and the model file at the end.
+#include <cstdio>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/progress.hpp"
+#include "core/io/errors.hpp"
+#include "core/learn/dqn.hpp"
+
+namespace aeos::cli {
+
+Runner add_train(CLI::App& app) {
+  auto c = std::make_shared<TrainConfig>();
+  CLI::App* sub = app.add_subcommand("train", "Train the GAT-DQN scheduler (Algorithm 1)");
+  sub->add_option("--n", c->n, "Targets per training instance")->default_val(40);
+  sub->add_option("--episodes", c->episodes, "Training episodes (Table II: 5000)")->default_val(5000);
+  sub->add_option("--preset", c->preset, "paper (Table II, the paper's features)")->default_val("paper");
+  sub->add_option("--seed", c->seed, "Seed of the network, the instances and the exploration")->default_val(1);
+  sub->add_option("--threads", c->threads, "torch threads")->default_val(1);
+  sub->add_option("--case", c->scenario_case, "Scenario of the training instances (paper: 1)")->default_val(1);
+  sub->add_option("--batch", c->batch_size, "Minibatch size (Table II: 64)")->default_val(64);
+  sub->add_option("--lr", c->learning_rate, "Learning rate (Table II: 5e-5)")->default_val(5e-5);
+  sub->add_option("--replay", c->replay_capacity, "Replay memory, transitions")->default_val(20000);
+  sub->add_option("--checkpoint-every", c->checkpoint_every, "Episodes between checkpoints")->default_val(100);
+  sub->add_option("-o,--output", c->output, "Model file to write")->required();
+  sub->add_flag("--resume", c->resume, "Continue from OUTPUT.ckpt if it exists");
+  return [c] {
+    if (auto e = find_error_in_train_config(*c)) throw InputError(*e);
+    std::fprintf(stderr, "training %s: N = %d, %d episodes, preset %s, seed %llu, %d torch threads\n",
+                 c->output.c_str(), c->n, c->episodes, c->preset.c_str(), static_cast<unsigned long long>(c->seed),
+                 c->threads);
+    ProgressBar bar(c->episodes, "episodes");
+    bool first = true;
+    const TrainSummary s = train_dqn(*c, [&](const EpisodeLog& e) {
+      if (first && e.episode > 1) bar.advance(e.episode - 1);  // resumed: the earlier episodes are done
+      first = false;
+      char note[128];
+      std::snprintf(note, sizeof note, "eps %.3f  loss %.5f  return %.2f", e.epsilon, e.mean_loss, e.episode_return);
+      bar.advance(1, note);
+    });
+    std::printf("wrote %s (and %s.loss.csv): %d episodes, %lld transitions, %.1f s (%.1f s in all runs), "
+                "%.0f transitions/s, final loss %.5f, %d threads%s\n",
+                c->output.c_str(), c->output.c_str(), s.episodes, s.transitions, s.wall_s, s.total_wall_s,
+                s.transitions_per_s, s.final_loss, s.threads,
+                s.resumed_from_episode ? (", resumed at episode " + std::to_string(s.resumed_from_episode)).c_str()
+                                       : "");
+    return 0;
+  };
+}
+
+}  // namespace aeos::cli

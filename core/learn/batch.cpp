@@ -1,0 +1,67 @@
+#include "core/learn/batch.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+
+#include "core/schedule/environment.hpp"
+
+namespace aeos::learn {
+
+namespace {
+constexpr float kMasked = -1e9f;  // exp() of it is exactly 0 next to any real score
+}  // namespace
+
+int feature_count(FeatureSet) { return 3; }
+
+void set_compute_threads(int threads) {
+  torch::set_num_threads(threads);
+  using SetThreads = void (*)(int);
+  for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads"})
+    if (auto fn = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, name))) fn(1);
+}
+
+int position_of(const StateView& s, int v) {
+  const auto it = std::lower_bound(s.available.begin(), s.available.end(), v);
+  return 1 + static_cast<int>(it - s.available.begin());
+}
+
+Batch make_batch(const std::vector<const StateView*>& states, FeatureSet features) {
+  const auto b = static_cast<int64_t>(states.size());
+  int64_t n = 1;
+  for (const StateView* s : states) n = std::max<int64_t>(n, 1 + static_cast<int64_t>(s->available.size()));
+  const int64_t f = feature_count(features);
+  std::vector<float> x(static_cast<size_t>(b * n * f), 0.0f);
+  std::vector<float> mask(static_cast<size_t>(b * n * n), kMasked);
+  std::vector<uint8_t> act(static_cast<size_t>(b * n), 0);
+  for (int64_t k = 0; k < b; ++k) {
+    const StateView& s = *states[static_cast<size_t>(k)];
+    const Instance& inst = s.graph->instance();
+    float* xk = x.data() + k * n * f;
+    float* mk = mask.data() + k * n * n;
+    const auto m = static_cast<int64_t>(s.available.size());
+    if (s.last >= 0) {
+      const auto feat = node_features(inst, s.last);
+      std::copy(feat.begin(), feat.end(), xk);
+    }  // the virtual start keeps zero features
+    for (int64_t i = 0; i < n; ++i) mk[i * n + i] = 0.0f;
+    for (int64_t j = 1; j <= m; ++j) mk[j] = 0.0f;  // last -> every available node
+    for (int64_t i = 1; i <= m; ++i) {
+      const int v = s.available[static_cast<size_t>(i - 1)];
+      const auto feat = node_features(inst, v);
+      std::copy(feat.begin(), feat.end(), xk + i * f);
+      act[static_cast<size_t>(k * n + i)] = 1;
+      const Bitset& succ = s.graph->successors(v);
+      // Node indices follow targets, not time, so a successor may sit on either side.
+      for (int64_t j = 1; j <= m; ++j)
+        if (j != i && succ.test(s.available[static_cast<size_t>(j - 1)])) mk[i * n + j] = 0.0f;
+    }
+  }
+  Batch out;
+  out.x = torch::from_blob(x.data(), {b, n, f}, torch::kFloat32).clone();
+  out.bias = torch::from_blob(mask.data(), {b, 1, n, n}, torch::kFloat32).clone();
+  out.actions = torch::from_blob(act.data(), {b, n}, torch::kUInt8).to(torch::kBool);
+  return out;
+}
+
+}  // namespace aeos::learn

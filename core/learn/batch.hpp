@@ -1,0 +1,43 @@
+// Turning environment states into the padded tensors the Q-network reads (torch; core/learn only).
+//
+// A state is the last action (or the virtual start) plus the available nodes. In the tensor, the
+// last node sits at position 0 and the available nodes follow in index order; node i attends to
+// itself and to its successors in the state graph (the last node's successors are all available
+// nodes by construction). Padding positions attend only to themselves and are never actions.
+#pragma once
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "core/schedule/graph.hpp"
+
+namespace aeos::learn {
+
+enum class FeatureSet {
+  kPaper,  ///< (GSD_nadir / GSD, f, t / period): the paper's node features
+};
+int feature_count(FeatureSet f);
+
+struct StateView {
+  const SchedulingGraph* graph = nullptr;
+  int last = -1;                 ///< -1 at the virtual start
+  std::vector<int> available;    ///< sorted node indices
+};
+
+struct Batch {
+  torch::Tensor x;            ///< [B, n, F] float
+  torch::Tensor bias;         ///< [B, 1, n, n] float: 0 where i attends to j, -1e9 elsewhere
+  torch::Tensor actions;      ///< [B, n] bool: available nodes
+};
+
+/// Pads every state to the largest in the list.
+Batch make_batch(const std::vector<const StateView*>& states, FeatureSet features);
+
+/// Sets torch's intra-op threads and keeps OpenBLAS (which torch calls for matrix products) to one
+/// thread: its own spinning worker threads otherwise fight torch's for the two cores.
+void set_compute_threads(int threads);
+
+/// Position of node `v` in a state's tensor row (1 + its rank among the available nodes).
+int position_of(const StateView& s, int v);
+
+}  // namespace aeos::learn

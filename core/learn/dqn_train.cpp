@@ -1,0 +1,414 @@
+// Algorithm 1: DQN training of the GAT Q-network on random case-1 instances, with the epsilon-greedy
+// rule as the paper's text states it (random action with probability epsilon; Algorithm 1's line 9
+// inverts the test, see ../shared/NOTES.md), one minibatch update per environment step once the
+// replay memory holds a batch, MSE loss, Adam at Table II's learning rate, no target network.
+//
+// A transition is stored as (episode, last action, available set, action, reward, done); the next
+// state is derived: available' = successors(action) & available minus the action's target (edges
+// are transitive, docs/model.md section 13). The minibatch is one batched forward over the 64 sampled
+// states padded to the largest of them, and one over their next states.
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <sstream>
+
+#include "core/io/errors.hpp"
+#include "core/io/files.hpp"
+#include "core/learn/batch.hpp"
+#include "core/learn/dqn.hpp"
+#include "core/learn/model_file.hpp"
+#include "core/learn/network.hpp"
+#include "core/schedule/environment.hpp"
+#include "core/scenario/json_reader.hpp"
+#include "core/scenario/scenario_json.hpp"
+#include "core/util/rng.hpp"
+
+#ifndef AEOS_GIT_COMMIT
+#define AEOS_GIT_COMMIT "unknown"
+#endif
+
+namespace aeos {
+
+std::optional<std::string> find_error_in_train_config(const TrainConfig& c) {
+  if (c.n < 2 || c.n > 1000) return "--n: " + std::to_string(c.n) + " is outside [2, 1000]";
+  if (c.episodes < 1) return "--episodes: must be at least 1";
+  if (!learn::is_known_preset(c.preset)) return "--preset: unknown preset '" + c.preset + "' (known: paper)";
+  if (c.seed >= (uint64_t{1} << 30)) return "--seed: must be below 2^30 (training seeds stay below 2^62)";
+  if (c.threads < 1 || c.threads > 256) return "--threads: must be in [1, 256]";
+  if (c.scenario_case < 1 || c.scenario_case > 4) return "--case: must be 1..4";
+  if (!(c.epsilon0 >= 0 && c.epsilon0 <= 1 && c.epsilon_min >= 0 && c.epsilon_min <= 1 && c.epsilon_decay > 0 &&
+        c.epsilon_decay <= 1))
+    return "epsilon settings must lie in [0, 1]";
+  if (!(c.gamma >= 0 && c.gamma <= 1)) return "--gamma: must lie in [0, 1]";
+  if (!(c.learning_rate > 0)) return "--lr: must be positive";
+  if (c.batch_size < 1 || c.batch_size > 4096) return "--batch: must be in [1, 4096]";
+  if (c.replay_capacity < c.batch_size) return "--replay: must hold at least one batch";
+  if (c.hidden < 1 || c.heads < 1) return "hidden width and heads must be positive";
+  if (c.checkpoint_every < 1) return "--checkpoint-every: must be at least 1";
+  if (c.output.empty()) return "-o: an output model file is required";
+  return std::nullopt;
+}
+
+uint64_t training_seed(uint64_t seed, int episode) { return (seed << 32) + static_cast<uint64_t>(episode); }
+
+namespace {
+
+using learn::Batch;
+using learn::StateView;
+
+struct Episode {
+  int index = 0;
+  Instance instance;
+  std::unique_ptr<SchedulingGraph> graph;  // refers to `instance`: Episode never moves
+};
+
+std::shared_ptr<Episode> make_episode(const Scenario& s, const TrainConfig& c, int index) {
+  auto ep = std::make_shared<Episode>();
+  ep->index = index;
+  ep->instance = generate_instance(s, c.n, training_seed(c.seed, index));
+  ep->graph = std::make_unique<SchedulingGraph>(ep->instance);
+  return ep;
+}
+
+struct Transition {
+  std::shared_ptr<Episode> episode;
+  int last = -1, action = 0;
+  float reward = 0.0f;
+  bool done = false;
+  std::vector<uint64_t> available;  // bitset words
+};
+
+std::vector<int> bits_to_list(const std::vector<uint64_t>& words) {
+  std::vector<int> out;
+  for (size_t w = 0; w < words.size(); ++w)
+    for (uint64_t x = words[w]; x; x &= x - 1) out.push_back(static_cast<int>(w * 64 + __builtin_ctzll(x)));
+  return out;
+}
+
+StateView state_of(const Transition& t) { return {t.episode->graph.get(), t.last, bits_to_list(t.available)}; }
+
+StateView next_state_of(const Transition& t) {
+  const SchedulingGraph& g = *t.episode->graph;
+  std::vector<uint64_t> words = t.available;
+  const auto& succ = g.successors(t.action).words();
+  for (size_t w = 0; w < words.size(); ++w) words[w] &= succ[w];
+  const auto [lo, hi] = g.target_nodes(g.instance().nodes[static_cast<size_t>(t.action)].target);
+  for (int v = lo; v < hi; ++v) words[static_cast<size_t>(v) >> 6] &= ~(uint64_t{1} << (v & 63));
+  return {&g, t.action, bits_to_list(words)};
+}
+
+int greedy_action(learn::QNetwork& net, const StateView& s, learn::FeatureSet f) {
+  torch::NoGradGuard no_grad;
+  const Batch b = learn::make_batch({&s}, f);
+  const torch::Tensor q = net->forward(b.x, b.bias).masked_fill(b.actions.logical_not(), -1e30f);
+  const int64_t pos = q.argmax(1).item<int64_t>();
+  return s.available[static_cast<size_t>(pos - 1)];
+}
+
+constexpr size_t kChunk = 8;  // states per padded forward within a minibatch (fastest measured here)
+
+struct Trainer {
+  const TrainConfig& c;
+  Scenario scenario;
+  learn::FeatureSet features;
+  learn::QNetwork net{nullptr};
+  std::unique_ptr<torch::optim::Adam> opt;
+  Rng rng;
+  std::vector<Transition> memory;
+  size_t memory_pos = 0;
+  int episode = 0;  // episodes finished
+  double epsilon;
+  long long updates = 0, transitions = 0;
+  double previous_wall_s = 0.0;  // wall time of earlier runs of this training
+  std::vector<EpisodeLog> log;
+
+  explicit Trainer(const TrainConfig& cfg)
+      : c(cfg), scenario(case_scenario(cfg.scenario_case)), features(learn::preset_features(cfg.preset)),
+        rng(cfg.seed), epsilon(cfg.epsilon0) {
+    torch::manual_seed(cfg.seed);
+    net = learn::QNetwork(learn::NetConfig{learn::feature_count(features), c.hidden, c.heads});
+    opt = std::make_unique<torch::optim::Adam>(net->parameters(), torch::optim::AdamOptions(c.learning_rate));
+    memory.reserve(static_cast<size_t>(c.replay_capacity));
+  }
+
+  void remember(Transition t) {
+    if (memory.size() < static_cast<size_t>(c.replay_capacity)) {
+      memory.push_back(std::move(t));
+    } else {
+      memory[memory_pos] = std::move(t);
+    }
+    memory_pos = (memory_pos + 1) % static_cast<size_t>(c.replay_capacity);
+  }
+
+  // One minibatch update. The sampled states are sorted by size and run in a few padded chunks
+  // (kChunk states each) so a handful of large start states do not pad all 64 to their size;
+  // the loss is still the mean over the whole minibatch.
+  double update() {
+    const auto b = static_cast<size_t>(c.batch_size);
+    std::vector<StateView> s(b), sn(b);
+    std::vector<int64_t> pos(b);
+    std::vector<float> target(b);
+    std::vector<char> has_next(b);
+    for (size_t k = 0; k < b; ++k) {
+      const Transition& t = memory[static_cast<size_t>(rng.uniform01() * static_cast<double>(memory.size()))];
+      s[k] = state_of(t);
+      pos[k] = learn::position_of(s[k], t.action);
+      target[k] = t.reward;
+      sn[k] = next_state_of(t);
+      has_next[k] = !t.done && !sn[k].available.empty();
+    }
+    auto by_size = [](const std::vector<StateView>& v, std::vector<size_t> idx) {
+      std::stable_sort(idx.begin(), idx.end(),
+                       [&](size_t a, size_t z) { return v[a].available.size() < v[z].available.size(); });
+      return idx;
+    };
+    {
+      torch::NoGradGuard no_grad;
+      std::vector<size_t> idx;
+      for (size_t k = 0; k < b; ++k)
+        if (has_next[k]) idx.push_back(k);
+      idx = by_size(sn, idx);
+      for (size_t lo = 0; lo < idx.size(); lo += kChunk) {
+        const size_t hi = std::min(idx.size(), lo + kChunk);
+        std::vector<const StateView*> part;
+        for (size_t i = lo; i < hi; ++i) part.push_back(&sn[idx[i]]);
+        const Batch nb = learn::make_batch(part, features);
+        const torch::Tensor qmax =
+            net->forward(nb.x, nb.bias).masked_fill(nb.actions.logical_not(), -1e30f).amax(1).contiguous();
+        const float* q = qmax.data_ptr<float>();
+        for (size_t i = lo; i < hi; ++i) target[idx[i]] += static_cast<float>(c.gamma) * q[i - lo];
+      }
+    }
+    std::vector<size_t> all(b);
+    for (size_t k = 0; k < b; ++k) all[k] = k;
+    const std::vector<size_t> order = by_size(s, all);
+    std::vector<torch::Tensor> q_parts;
+    std::vector<float> target_ordered;
+    for (size_t lo = 0; lo < b; lo += kChunk) {
+      const size_t hi = std::min(b, lo + kChunk);
+      std::vector<const StateView*> part;
+      std::vector<int64_t> part_pos;
+      for (size_t i = lo; i < hi; ++i) {
+        part.push_back(&s[order[i]]);
+        part_pos.push_back(pos[order[i]]);
+        target_ordered.push_back(target[order[i]]);
+      }
+      const Batch sb = learn::make_batch(part, features);
+      const torch::Tensor q = net->forward(sb.x, sb.bias);
+      q_parts.push_back(q.gather(1, torch::tensor(part_pos, torch::kInt64).unsqueeze(1)).squeeze(1));
+    }
+    const torch::Tensor q_sa = torch::cat(q_parts);
+    const torch::Tensor tgt = torch::from_blob(target_ordered.data(), {static_cast<int64_t>(b)}, torch::kFloat32);
+    const torch::Tensor loss = torch::mse_loss(q_sa, tgt);
+    opt->zero_grad();
+    loss.backward();
+    opt->step();
+    ++updates;
+    return loss.item<double>();
+  }
+
+  EpisodeLog run_episode(double wall_start_s, std::chrono::steady_clock::time_point t0) {
+    const auto ep = make_episode(scenario, c, episode);
+    Environment env(*ep->graph, EnvConfig{c.penalty});
+    EpisodeLog e;
+    e.episode = episode + 1;
+    e.epsilon = epsilon;
+    double loss_sum = 0.0;
+    int loss_n = 0;
+    while (!env.done()) {
+      StateView s{ep->graph.get(), env.last(), env.available()};
+      int action;
+      if (rng.uniform01() < epsilon) {
+        action = s.available[static_cast<size_t>(rng.uniform01() * static_cast<double>(s.available.size()))];
+      } else {
+        action = greedy_action(net, s, features);
+      }
+      Transition t;
+      t.episode = ep;
+      t.last = env.last();
+      t.available = env.available_mask().words();
+      t.action = action;
+      const auto step = env.step(action);
+      t.reward = static_cast<float>(step.reward);
+      t.done = step.done;
+      remember(std::move(t));
+      ++transitions;
+      ++e.steps;
+      e.episode_return += step.reward;
+      if (memory.size() >= static_cast<size_t>(c.batch_size)) loss_sum += update(), ++loss_n;
+    }
+    e.mean_loss = loss_n ? loss_sum / loss_n : 0.0;
+    e.updates = updates;
+    e.wall_s = wall_start_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++episode;
+    if (epsilon > c.epsilon_min) epsilon = std::max(c.epsilon_min, epsilon * c.epsilon_decay);
+    return e;
+  }
+
+  // --- checkpoints: everything needed to continue exactly where the run stopped ---------------
+  Json config_json() const {
+    return {{"n", c.n},         {"preset", c.preset},     {"seed", c.seed},           {"case", c.scenario_case},
+            {"epsilon0", c.epsilon0}, {"epsilon_decay", c.epsilon_decay}, {"epsilon_min", c.epsilon_min},
+            {"gamma", c.gamma}, {"lr", c.learning_rate},  {"batch", c.batch_size},    {"replay", c.replay_capacity},
+            {"penalty", c.penalty}, {"hidden", c.hidden}, {"heads", c.heads},         {"threads", c.threads}};
+  }
+
+  void save_checkpoint(const std::string& path, double wall_s) {
+    torch::serialize::OutputArchive archive, model, optim;
+    net->save(model);
+    opt->save(optim);
+    archive.write("model", model);
+    archive.write("optimizer", optim);
+    std::ostringstream rng_state;
+    rng_state << rng.engine();
+    Json logj = Json::array();
+    for (const EpisodeLog& e : log)
+      logj.push_back({e.episode, e.epsilon, e.steps, e.episode_return, e.mean_loss, e.updates, e.wall_s});
+    const Json state = {{"config", config_json()}, {"episode", episode},   {"epsilon", epsilon},
+                        {"updates", updates},      {"transitions", transitions}, {"rng", rng_state.str()},
+                        {"memory_pos", memory_pos}, {"wall_s", wall_s},     {"log", logj}};
+    archive.write("aeos_train_state", c10::IValue(state.dump()));
+    const auto m = static_cast<int64_t>(memory.size());
+    const int64_t words = m ? static_cast<int64_t>(memory[0].available.size()) : 0;
+    torch::Tensor ints = torch::zeros({m, 4}, torch::kInt64), avail = torch::zeros({m, words}, torch::kInt64);
+    torch::Tensor rewards = torch::zeros({m}, torch::kFloat32);
+    auto ia = ints.accessor<int64_t, 2>();
+    auto aa = avail.accessor<int64_t, 2>();
+    auto ra = rewards.accessor<float, 1>();
+    for (int64_t k = 0; k < m; ++k) {
+      const Transition& t = memory[static_cast<size_t>(k)];
+      ia[k][0] = t.episode->index, ia[k][1] = t.last, ia[k][2] = t.action, ia[k][3] = t.done;
+      for (int64_t w = 0; w < words; ++w) aa[k][w] = static_cast<int64_t>(t.available[static_cast<size_t>(w)]);
+      ra[k] = t.reward;
+    }
+    archive.write("replay_ints", ints);
+    archive.write("replay_available", avail);
+    archive.write("replay_rewards", rewards);
+    const std::string tmp = path + ".tmp";
+    archive.save_to(tmp);
+    std::filesystem::rename(tmp, path);
+  }
+
+  void load_checkpoint(const std::string& path) {
+    torch::serialize::InputArchive archive, model, optim;
+    try {
+      archive.load_from(path);
+    } catch (const c10::Error& e) {
+      throw InputError(path + ": not a training checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 120) +
+                       ")");
+    }
+    c10::IValue sv;
+    if (!archive.try_read("aeos_train_state", sv) || !sv.isString())
+      throw InputError(path + ": not a training checkpoint (no aeos_train_state record)");
+    const Json state = parse_json_text(sv.toStringRef(), path);
+    Json want = config_json(), have = state.at("config");
+    if (want != have)
+      throw InputError(path + ": the checkpoint was made with other settings (" + have.dump() +
+                       "); use the same options to resume, or another -o");
+    archive.read("model", model);
+    archive.read("optimizer", optim);
+    net->load(model);
+    opt->load(optim);
+    episode = state.at("episode").get<int>();
+    epsilon = state.at("epsilon").get<double>();
+    updates = state.at("updates").get<long long>();
+    transitions = state.at("transitions").get<long long>();
+    memory_pos = state.at("memory_pos").get<size_t>();
+    previous_wall_s = state.at("wall_s").get<double>();
+    std::istringstream rs(state.at("rng").get<std::string>());
+    rs >> rng.engine();
+    for (const Json& e : state.at("log"))
+      log.push_back({e[0].get<int>(), e[1].get<double>(), e[2].get<int>(), e[3].get<double>(), e[4].get<double>(),
+                     e[5].get<long long>(), e[6].get<double>()});
+    torch::Tensor ints, avail, rewards;
+    archive.read("replay_ints", ints);
+    archive.read("replay_available", avail);
+    archive.read("replay_rewards", rewards);
+    std::map<int, std::shared_ptr<Episode>> episodes;
+    auto ia = ints.accessor<int64_t, 2>();
+    auto aa = avail.accessor<int64_t, 2>();
+    auto ra = rewards.accessor<float, 1>();
+    memory.clear();
+    for (int64_t k = 0; k < ints.size(0); ++k) {
+      const int idx = static_cast<int>(ia[k][0]);
+      auto& ep = episodes[idx];
+      if (!ep) ep = make_episode(scenario, c, idx);
+      Transition t;
+      t.episode = ep;
+      t.last = static_cast<int>(ia[k][1]), t.action = static_cast<int>(ia[k][2]), t.done = ia[k][3] != 0;
+      for (int64_t w = 0; w < avail.size(1); ++w) t.available.push_back(static_cast<uint64_t>(aa[k][w]));
+      t.reward = ra[k];
+      memory.push_back(std::move(t));
+    }
+  }
+};
+
+std::string loss_csv(const std::vector<EpisodeLog>& log) {
+  std::string s = "episode,epsilon,steps,return,mean_loss,updates,wall_s\n";
+  char buf[256];
+  for (const EpisodeLog& e : log) {
+    std::snprintf(buf, sizeof buf, "%d,%.6f,%d,%.6f,%.8f,%lld,%.3f\n", e.episode, e.epsilon, e.steps,
+                  e.episode_return, e.mean_loss, e.updates, e.wall_s);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace
+
+TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const EpisodeLog&)>& on_episode) {
+  if (auto e = find_error_in_train_config(c)) throw InputError(*e);
+  learn::set_compute_threads(c.threads);
+  Trainer tr(c);
+  const std::string ckpt = c.output + ".ckpt";
+  TrainSummary sum;
+  if (c.resume && std::filesystem::exists(ckpt)) {
+    tr.load_checkpoint(ckpt);
+    sum.resumed_from_episode = tr.episode;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const long long transitions0 = tr.transitions;
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  while (tr.episode < c.episodes) {
+    const EpisodeLog e = tr.run_episode(tr.previous_wall_s, t0);
+    tr.log.push_back(e);
+    if (on_episode) on_episode(e);
+    if (tr.episode % c.checkpoint_every == 0 && tr.episode < c.episodes) {
+      tr.save_checkpoint(ckpt, tr.previous_wall_s + wall());
+      write_file_atomic(c.output + ".loss.csv", loss_csv(tr.log));
+    }
+  }
+  sum.episodes = tr.episode;
+  sum.wall_s = wall();
+  sum.total_wall_s = tr.previous_wall_s + sum.wall_s;
+  sum.transitions = tr.transitions;
+  sum.transitions_per_s = sum.wall_s > 0 ? static_cast<double>(tr.transitions - transitions0) / sum.wall_s : 0.0;
+  sum.threads = torch::get_num_threads();
+  double tail = 0.0;
+  int tail_n = 0;
+  for (size_t k = tr.log.size() > 100 ? tr.log.size() - 100 : 0; k < tr.log.size(); ++k)
+    tail += tr.log[k].mean_loss, ++tail_n;
+  sum.final_loss = tail_n ? tail / tail_n : 0.0;
+
+  DqnModelInfo info;
+  info.preset = c.preset;
+  info.features = learn::feature_count(tr.features);
+  info.hidden = c.hidden;
+  info.heads = c.heads;
+  info.train_n = c.n;
+  info.train_episodes = tr.episode;
+  info.train_seed = c.seed;
+  info.train_wall_s = sum.total_wall_s;
+  info.final_loss = sum.final_loss;
+  info.commit = AEOS_GIT_COMMIT;
+  learn::save_model(c.output, tr.net, info);
+  write_file_atomic(c.output + ".loss.csv", loss_csv(tr.log));
+  std::filesystem::remove(ckpt);
+  return sum;
+}
+
+}  // namespace aeos
