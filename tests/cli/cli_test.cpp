@@ -241,3 +241,30 @@ TEST_F(Cli, ShardsMergeIntoTheSameResultsAsOneRun) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Cli, TrainWritesAModelThatScheduleUsesAndBadModelsAreRefused) {
+  const std::string model = (dir / "m.pt").string();
+  const RunResult t = run("train --n 8 --episodes 12 --checkpoint-every 5 --batch 16 -o " + model);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("1 torch threads"), std::string::npos) << t.out;
+  EXPECT_TRUE(fs::exists(model));
+  EXPECT_FALSE(fs::exists(model + ".ckpt"));  // removed once the model is written
+  EXPECT_EQ(slurp(model + ".loss.csv").rfind("episode,epsilon,steps,return,mean_loss", 0), 0u);
+  const std::string inst = (dir / "inst.json").string();
+  ASSERT_EQ(run("generate --n 30 --seed 4 -o " + inst).code, 0);
+  const RunResult s = run("schedule " + inst + " --algo dqn --model " + model + " -o " + (dir / "s.json").string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("dqn: "), std::string::npos);
+  EXPECT_EQ(run("check " + inst + " " + (dir / "s.json").string()).code, 0);
+  // An instance file is no model.
+  const RunResult bad = run("schedule " + inst + " --algo dqn --model " + inst + " -o " + (dir / "t.json").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("not an AEOS model file"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(dir / "t.json"));
+  EXPECT_EQ(run("train --n 8 --episodes 0 -o " + model).code, 2);
+  EXPECT_EQ(run("train --n 8 --preset fancy -o " + model).code, 2);
+}
+
+}  // namespace
