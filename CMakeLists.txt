@@ -19,6 +19,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(AEOS_BUILD_TESTS)

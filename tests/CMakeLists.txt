@@ -20,6 +20,14 @@ aeos_test(schedule_tests schedule/schedulers_test.cpp schedule/environment_test.
 aeos_test(cli_tests cli/cli_test.cpp)
 add_dependencies(cli_tests aeos)
 
+# Rendering (OSMesa/EGL, llvmpipe on CI): label `render`.
+add_executable(render_tests render/render_test.cpp render/render_cli_test.cpp)
+target_link_libraries(render_tests PRIVATE aeos_render_offscreen GTest::gtest GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE
+  AEOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AEOS_BINARY="$<TARGET_FILE:aeos>")
+add_dependencies(render_tests aeos)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
 if(AEOS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(aeos_bench bench/bench_generate.cpp bench/bench_schedule.cpp)

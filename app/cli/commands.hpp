@@ -12,5 +12,7 @@ Runner add_inspect(CLI::App& app);
 Runner add_schedule(CLI::App& app);
 Runner add_check(CLI::App& app);
 Runner add_evaluate(CLI::App& app);
+Runner add_render(CLI::App& app);
+Runner add_demo(CLI::App& app);
 
 }  // namespace aeos::cli

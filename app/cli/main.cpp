@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   add(aeos::cli::add_schedule);
   add(aeos::cli::add_check);
   add(aeos::cli::add_evaluate);
+  add(aeos::cli::add_render);
+  add(aeos::cli::add_demo);
 
   try {
     app.parse(argc, argv);
