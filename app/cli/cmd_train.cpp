@@ -1,11 +1,14 @@
 // aeos train: Algorithm 1 on random case-1 instances, with a progress bar, a loss CSV, resumable
 // checkpoints, and the model file at the end.
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/progress.hpp"
 #include "core/io/errors.hpp"
+#include "core/io/files.hpp"
 #include "core/learn/dqn.hpp"
+#include "core/scenario/json_reader.hpp"
 
 namespace aeos::cli {
 
@@ -44,6 +47,47 @@ Runner add_train(CLI::App& app) {
                 s.transitions_per_s, s.final_loss, s.threads,
                 s.resumed_from_episode ? (", resumed at episode " + std::to_string(s.resumed_from_episode)).c_str()
                                        : "");
+    return 0;
+  };
+}
+
+}  // namespace aeos::cli
+
+namespace aeos::cli {
+
+// aeos models: the metadata of model files, as the manifest that ships beside them.
+Runner add_models(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> files;
+    std::string output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("models", "Print (or write) the manifest of trained model files");
+  sub->add_option("files", opt->files, "Model files")->required();
+  sub->add_option("-o,--output", opt->output, "Write the manifest JSON here instead of printing it");
+  return [opt] {
+    Json list = Json::array();
+    for (const std::string& f : opt->files) {
+      const DqnModelInfo i = DqnPolicy::load(f)->info();
+      list.push_back({{"file", std::filesystem::path(f).filename().string()},
+                      {"preset", i.preset},
+                      {"features", i.features},
+                      {"hidden", i.hidden},
+                      {"heads", i.heads},
+                      {"train_n", i.train_n},
+                      {"episodes", i.train_episodes},
+                      {"seed", i.train_seed},
+                      {"wall_s", i.train_wall_s},
+                      {"final_loss", i.final_loss},
+                      {"commit", i.commit}});
+    }
+    const Json manifest = {{"format", "aeos-models/1"}, {"models", list}};
+    if (opt->output.empty()) {
+      std::printf("%s\n", manifest.dump(2).c_str());
+    } else {
+      write_file_atomic(opt->output, manifest.dump(2) + "\n");
+      std::printf("wrote %s (%zu models)\n", opt->output.c_str(), opt->files.size());
+    }
     return 0;
   };
 }

@@ -8,6 +8,7 @@
 
 #include "core/io/errors.hpp"
 #include "core/io/files.hpp"
+#include "core/io/number_text.hpp"
 #include "core/schedule/schedulers.hpp"
 #include "core/scenario/scenario_json.hpp"
 
@@ -86,16 +87,6 @@ std::vector<EvalRow> evaluate_task(const EvalTask& task, const EvalConfig& c) {
   return rows;
 }
 
-namespace {
-
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
 std::string eval_csv_header() {
   return "case,n,index,seed,algo,profit,n_scheduled,n_useful,precision,discarded,discarded_pct,manoeuvre_s,"
          "wasted_manoeuvre_s,wasted_energy_j,optimum,profit_pct_of_optimum,upper_bound,time_s\n";
@@ -104,12 +95,12 @@ std::string eval_csv_header() {
 std::string eval_row_to_csv(const EvalRow& r) {
   const ScheduleMetrics& m = r.metrics;
   return std::to_string(r.task.case_id) + "," + std::to_string(r.task.n) + "," + std::to_string(r.task.index) + "," +
-         std::to_string(r.seed) + "," + r.algo + "," + num(m.profit) + "," + std::to_string(m.n_scheduled) + "," +
-         std::to_string(m.n_useful) + "," + num(m.precision) + "," + std::to_string(m.discarded) + "," +
-         num(m.discarded_pct) + "," + num(m.manoeuvre_s) + "," + num(m.wasted_manoeuvre_s) + "," +
-         num(m.wasted_energy_j) + "," + (m.optimum ? num(*m.optimum) : "") + "," +
-         (m.profit_pct_of_optimum ? num(*m.profit_pct_of_optimum) : "") + "," + num(r.upper_bound) + "," +
-         num(r.time_s) + "\n";
+         std::to_string(r.seed) + "," + r.algo + "," + shortest_text(m.profit) + "," + std::to_string(m.n_scheduled) + "," +
+         std::to_string(m.n_useful) + "," + shortest_text(m.precision) + "," + std::to_string(m.discarded) + "," +
+         shortest_text(m.discarded_pct) + "," + shortest_text(m.manoeuvre_s) + "," + shortest_text(m.wasted_manoeuvre_s) + "," +
+         shortest_text(m.wasted_energy_j) + "," + (m.optimum ? shortest_text(*m.optimum) : "") + "," +
+         (m.profit_pct_of_optimum ? shortest_text(*m.profit_pct_of_optimum) : "") + "," + shortest_text(r.upper_bound) + "," +
+         shortest_text(r.time_s) + "\n";
 }
 
 EvalRow eval_row_from_csv(const std::string& line, const std::string& file, int line_no) {

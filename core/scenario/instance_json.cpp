@@ -27,6 +27,21 @@ Vec3 vec_from_json(JsonObjectReader& r, const char* key) {
 
 }  // namespace
 
+Json node_to_json(const Node& n) {
+  return {{"target", n.target},
+          {"n", n.n},
+          {"t_s", n.t_s},
+          {"roll_deg", n.attitude.roll_deg},
+          {"pitch_deg", n.attitude.pitch_deg},
+          {"yaw_deg", n.attitude.yaw_deg},
+          {"off_nadir_deg", n.off_nadir_deg},
+          {"gsd_m", n.gsd_m},
+          {"cloud_fraction", n.cloud_fraction},
+          {"cn2", n.cn2},
+          {"f", n.f},
+          {"profit", n.profit}};
+}
+
 Json instance_to_json(const Instance& inst) {
   Json j;
   j["format"] = kInstanceFormat;
@@ -52,20 +67,7 @@ Json instance_to_json(const Instance& inst) {
   }
   j["targets"] = std::move(targets);
   Json nodes = Json::array();
-  for (const Node& n : inst.nodes) {
-    nodes.push_back({{"target", n.target},
-                     {"n", n.n},
-                     {"t_s", n.t_s},
-                     {"roll_deg", n.attitude.roll_deg},
-                     {"pitch_deg", n.attitude.pitch_deg},
-                     {"yaw_deg", n.attitude.yaw_deg},
-                     {"off_nadir_deg", n.off_nadir_deg},
-                     {"gsd_m", n.gsd_m},
-                     {"cloud_fraction", n.cloud_fraction},
-                     {"cn2", n.cn2},
-                     {"f", n.f},
-                     {"profit", n.profit}});
-  }
+  for (const Node& n : inst.nodes) nodes.push_back(node_to_json(n));
   j["nodes"] = std::move(nodes);
   return j;
 }

@@ -12,6 +12,8 @@ namespace aeos {
 inline constexpr const char* kInstanceFormat = "aeos-instance/1";
 
 Json instance_to_json(const Instance& inst);
+/// The fields of one candidate node (also used for the observations of a schedule).
+Json node_to_json(const Node& n);
 std::string instance_to_text(const Instance& inst);
 
 /// Reads and checks an instance; `file` names the source in error messages.

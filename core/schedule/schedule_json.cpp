@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/io/files.hpp"
+#include "core/io/number_text.hpp"
 #include "core/scenario/instance_json.hpp"
 
 namespace aeos {
@@ -26,21 +27,10 @@ Json schedule_to_json(const Instance& instance, const Schedule& s, const Schedul
                    {"fingerprint", instance_fingerprint(instance)}};
   Json obs = Json::array();
   for (const Observation& o : s.observations) {
-    const Node& n = o.node;
-    obs.push_back({{"target", n.target},
-                   {"node", o.node_index >= 0 ? Json(o.node_index) : Json(nullptr)},
-                   {"n", n.n},
-                   {"t_s", n.t_s},
-                   {"roll_deg", n.attitude.roll_deg},
-                   {"pitch_deg", n.attitude.pitch_deg},
-                   {"yaw_deg", n.attitude.yaw_deg},
-                   {"transition_s", o.transition_s},
-                   {"off_nadir_deg", n.off_nadir_deg},
-                   {"gsd_m", n.gsd_m},
-                   {"cloud_fraction", n.cloud_fraction},
-                   {"cn2", n.cn2},
-                   {"f", n.f},
-                   {"profit", n.profit}});
+    Json j_obs = node_to_json(o.node);
+    j_obs["node"] = o.node_index >= 0 ? Json(o.node_index) : Json(nullptr);
+    j_obs["transition_s"] = o.transition_s;
+    obs.push_back(std::move(j_obs));
   }
   j["observations"] = std::move(obs);
   Json metrics = {{"profit", m.profit},
@@ -62,16 +52,6 @@ Json schedule_to_json(const Instance& instance, const Schedule& s, const Schedul
   return j;
 }
 
-namespace {
-
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
 std::string schedule_to_csv(const Schedule& s) {
   std::string out =
       "index,target,node,t_s,roll_deg,pitch_deg,yaw_deg,transition_s,off_nadir_deg,gsd_m,cloud_fraction,cn2,f,"
@@ -80,10 +60,10 @@ std::string schedule_to_csv(const Schedule& s) {
     const Observation& o = s.observations[k];
     const Node& n = o.node;
     out += std::to_string(k) + "," + std::to_string(n.target) + "," +
-           (o.node_index >= 0 ? std::to_string(o.node_index) : std::string()) + "," + num(n.t_s) + "," +
-           num(n.attitude.roll_deg) + "," + num(n.attitude.pitch_deg) + "," + num(n.attitude.yaw_deg) + "," +
-           num(o.transition_s) + "," + num(n.off_nadir_deg) + "," + num(n.gsd_m) + "," + num(n.cloud_fraction) +
-           "," + num(n.cn2) + "," + std::to_string(n.f) + "," + num(n.profit) + "\n";
+           (o.node_index >= 0 ? std::to_string(o.node_index) : std::string()) + "," + shortest_text(n.t_s) + "," +
+           shortest_text(n.attitude.roll_deg) + "," + shortest_text(n.attitude.pitch_deg) + "," + shortest_text(n.attitude.yaw_deg) + "," +
+           shortest_text(o.transition_s) + "," + shortest_text(n.off_nadir_deg) + "," + shortest_text(n.gsd_m) + "," + shortest_text(n.cloud_fraction) +
+           "," + shortest_text(n.cn2) + "," + std::to_string(n.f) + "," + shortest_text(n.profit) + "\n";
   }
   return out;
 }
