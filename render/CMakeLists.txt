@@ -46,5 +46,6 @@ add_library(aeos_render_offscreen STATIC
   offscreen_factory.cpp
   charts_write.cpp
   video.cpp
+  eval_charts.cpp
 )
 target_link_libraries(aeos_render_offscreen PUBLIC aeos_render PkgConfig::OSMESA PkgConfig::EGL)

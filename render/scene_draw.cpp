@@ -17,6 +17,9 @@ namespace aeos::render {
 
 namespace {
 
+// Behind the panels: a shade darker than the ocean (the clear colour, so no extra full-frame fill).
+constexpr uint32_t kPanelBackground = 0x070F18;
+
 uint32_t blend_rgb(uint32_t under, uint32_t over, int alpha) {
   uint32_t out = 0;
   for (int sh = 0; sh <= 16; sh += 8) {
@@ -270,13 +273,10 @@ void SceneRenderer::build_weather_raster(double t_from_s, double t_to_s) {
 void SceneRenderer::render(double t_s) const {
   ImDrawList* dl = canvas_.begin_frame();
   draw(dl, t_s);
-  canvas_.end_frame(palette_.background);
+  canvas_.end_frame(kPanelBackground);
 }
 
 void SceneRenderer::draw(ImDrawList* dl, double t_s) const {
-  // Panel backgrounds outside the maps are a shade darker than the ocean.
-  dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(canvas_.width()), static_cast<float>(canvas_.height())),
-                    rgb(0x070F18));
   draw_zoom(dl, t_s);
   draw_world(dl, t_s);
   draw_legend(dl);
@@ -313,6 +313,7 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s) const {
   const StripView v = scene_.zoom_view(layout_, t_s);
   auto P = [&](const StripKm& k) { return iv(v.to_px(k)); };
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
+  // Ocean only where the raster does not reach (it covers the whole view during its span).
   dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(palette_.background));
   // Land, turbulence and clouds: one texture in strip coordinates.
   const double k_cloud = inst.weather.clouds.params.cell_km * kEarthRadiusKm /

@@ -27,7 +27,7 @@ std::optional<std::string> find_error_in_video_job(const VideoJob& j) {
   if (!std::isfinite(j.t_from_s) || !std::isfinite(j.t_to_s) || j.t_to_s < j.t_from_s)
     return "--from/--to: need from <= to (got " + std::to_string(j.t_from_s) + " and " + std::to_string(j.t_to_s) + ")";
   if (video_frame_count(j) > 1000000) return "more than a million frames: raise --speed or shorten --from/--to";
-  if (j.png_dir.empty() && j.mp4.empty()) return "nothing to write: give --out DIR and/or --mp4 FILE";
+  if (j.png_dir.empty() && j.mp4.empty() && !j.dry_run) return "nothing to write: give --out DIR and/or --mp4 FILE";
   return std::nullopt;
 }
 

@@ -19,6 +19,7 @@ struct VideoJob {
   std::string png_dir;           ///< frame-000000.png ... written here (empty: none)
   std::string mp4;               ///< H.264 file (empty: none)
   GlProvider gl = GlProvider::kOsMesa;
+  bool dry_run = false;          ///< draw and read back every frame, write nothing (benchmarks)
 };
 
 /// Problems with a job's numbers, as a sentence, or nothing.

@@ -19,6 +19,7 @@
 #include "core/io/errors.hpp"
 #include "core/io/files.hpp"
 #include "core/scenario/json_reader.hpp"
+#include "render/eval_charts.hpp"
 
 namespace aeos::cli {
 
@@ -102,6 +103,17 @@ std::string rows_text(const std::vector<EvalRow>& rows) {
   return s;
 }
 
+// The figures beside summary.md (render/eval_charts.hpp). The results are already safe on disk, so a
+// failure here is reported and the command still succeeds.
+void write_charts(const fs::path& dir, const std::vector<EvalRow>& all, const EvalConfig& c) {
+  try {
+    const auto files = render::write_eval_charts(dir.string(), all, c);
+    if (!files.empty()) std::printf("wrote %zu charts (%s, ...)\n", files.size(), files.front().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aeos: warning: charts not written: %s\n", e.what());
+  }
+}
+
 int run_grid(const EvalConfig& c, const fs::path& dir, int shard_k, int shard_m, int threads) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -168,6 +180,7 @@ int run_grid(const EvalConfig& c, const fs::path& dir, int shard_k, int shard_m,
     const std::vector<EvalRow> all = read_eval_csv(results.string());
     write_file_atomic((dir / "summary.md").string(), eval_summary_markdown(all, c, wall));
     std::printf("wrote %s and %s (%.1f s)\n", results.c_str(), (dir / "summary.md").c_str(), wall);
+    write_charts(dir, all, c);
   } else {
     std::printf("wrote %s (%.1f s); run `aeos evaluate --merge -o %s` once every shard is done\n", results.c_str(),
                 wall, dir.c_str());
@@ -207,6 +220,7 @@ int merge(const fs::path& dir) {
   });
   write_file_atomic((dir / "results.csv").string(), rows_text(all));
   write_file_atomic((dir / "summary.md").string(), eval_summary_markdown(all, c, 0.0));
+  write_charts(dir, all, c);
   std::printf("merged %d shard files, %zu instances -> %s, %s\n", files, done.size(), (dir / "results.csv").c_str(),
               (dir / "summary.md").c_str());
   return 0;

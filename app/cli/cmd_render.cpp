@@ -37,6 +37,7 @@ Runner add_render(CLI::App& app) {
     int fps = 30;
     double speed = 50.0, from = 0.0, slew_power_w = 100.0;
     std::optional<double> to, still;
+    bool dry_run = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("render", "Render a schedule headless: PNG frames, an MP4, or one still");
@@ -50,6 +51,7 @@ Runner add_render(CLI::App& app) {
   sub->add_option("--from", opt->from, "Start time, s")->default_val(0.0);
   sub->add_option("--to", opt->to, "End time, s (default: the observation period)");
   sub->add_option("--still", opt->still, "Write one frame at this time instead of a sequence");
+  sub->add_flag("--dry-run", opt->dry_run, "Draw and read back every frame but write nothing (measures the renderer)");
   sub->add_option("--gl", opt->gl, "Offscreen OpenGL: osmesa (default) or egl")->default_val("osmesa");
   sub->add_option("--slew-power", opt->slew_power_w, "Power drawn while slewing, W (energy metric)")
       ->default_val(100.0)
@@ -82,6 +84,7 @@ Runner add_render(CLI::App& app) {
     job.t_to_s = opt->to.value_or(scene.t_end_s());
     job.png_dir = opt->out;
     job.mp4 = opt->mp4;
+    job.dry_run = opt->dry_run;
     if (auto e = render::find_error_in_video_job(job)) throw InputError(*e);
     const int n = render::video_frame_count(job);
     ProgressBar bar(n, "frames");

@@ -118,4 +118,16 @@ TEST_F(RenderCli, BadInputExitsTwoWithASentence) {
   EXPECT_EQ(r.code, 2);
 }
 
+
+TEST(EvaluateCharts, WrittenBesideTheSummary) {
+  const fs::path d = fs::temp_directory_path() / ("aeos_eval_charts_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const RunResult r = run("evaluate --cases 1 --sizes 40 --instances 2 -o " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "summary.md"));
+  EXPECT_EQ(aeos::render::read_png((d / "profit-case1.png").string()).width, 1280);
+  EXPECT_TRUE(fs::exists(d / "precision-case1.png"));
+  fs::remove_all(d);
+}
+
 }  // namespace
