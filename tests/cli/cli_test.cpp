@@ -165,7 +165,8 @@ TEST_F(Cli, ScheduleAndCheckRefuseBadInput) {
   ASSERT_EQ(run("generate --n 20 --seed 2 -o " + b).code, 0);
   const RunResult unknown = run("schedule " + a + " --algo dijkstra -o " + (dir / "s.json").string());
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_EQ(unknown.out, "aeos: error: unknown algorithm 'dijkstra' (known: max-resolution, max-targets, greedy, exact)\n");
+  EXPECT_EQ(unknown.out,
+            "aeos: error: unknown algorithm 'dijkstra' (known: max-resolution, max-targets, greedy, exact, dqn)\n");
   EXPECT_FALSE(fs::exists(dir / "s.json"));
   ASSERT_EQ(run("schedule " + a + " --algo exact -o " + (dir / "s.json").string()).code, 0);
   const RunResult other = run("check " + b + " " + (dir / "s.json").string());
@@ -210,8 +211,12 @@ TEST_F(Cli, EvaluateResumesAfterSigkillWithoutLosingOrDoublingInstances) {
   const fs::path whole = dir / "whole", cut = dir / "cut";
   ASSERT_EQ(run(args + "-o " + whole.string()).code, 0);
   // Start the same run, kill it hard mid-way, then resume it.
+  // Kill it as soon as ten instances (30 rows) are journaled, whatever the machine's speed.
+  const std::string csv = (cut / "results.csv").string();
   const std::string cmd = std::string(AEOS_BINARY) + " " + args + "--threads 1 -o " + cut.string() +
-                          " 2>/dev/null & pid=$!; sleep 0.4; kill -9 $pid; wait $pid";
+                          " 2>/dev/null & pid=$!; for i in $(seq 1 2000); do "
+                          "[ \"$(cat " + csv + " 2>/dev/null | wc -l)\" -gt 30 ] && break; sleep 0.01; done; "
+                          "kill -9 $pid; wait $pid";
   ASSERT_NE(std::system(cmd.c_str()), -1);
   const size_t lines_after_kill = rows_without_time(cut / "results.csv").size();
   EXPECT_GT(lines_after_kill, 1u) << "the run was killed before it finished any instance";
