@@ -18,6 +18,13 @@ aeos_test(scenario_tests
   scenario/scenario_test.cpp scenario/bad_input_test.cpp scenario/instance_test.cpp)
 aeos_test(schedule_tests schedule/schedulers_test.cpp schedule/environment_test.cpp)
 aeos_test(cli_tests cli/cli_test.cpp)
+
+# The learned scheduler (torch): its own executable and CTest label so it can be run or skipped apart.
+find_package(Torch REQUIRED)
+add_executable(learn_tests learn/learn_test.cpp)
+target_link_libraries(learn_tests PRIVATE aeos_learn ${TORCH_LIBRARIES} GTest::gtest GTest::gtest_main)
+target_compile_options(learn_tests PRIVATE -Wno-unused-parameter)
+gtest_discover_tests(learn_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS learn)
 add_dependencies(cli_tests aeos)
 
 # Rendering (OSMesa/EGL, llvmpipe on CI): label `render`.
@@ -30,7 +37,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
 
 if(AEOS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(aeos_bench bench/bench_generate.cpp bench/bench_schedule.cpp)
-  target_link_libraries(aeos_bench PRIVATE aeos_core benchmark::benchmark benchmark::benchmark_main)
+  add_executable(aeos_bench bench/bench_generate.cpp bench/bench_schedule.cpp bench/bench_learn.cpp)
+  target_link_libraries(aeos_bench PRIVATE aeos_core aeos_learn benchmark::benchmark benchmark::benchmark_main)
   set_target_properties(aeos_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()

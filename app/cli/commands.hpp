@@ -14,5 +14,7 @@ Runner add_check(CLI::App& app);
 Runner add_evaluate(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_demo(CLI::App& app);
+Runner add_train(CLI::App& app);
+Runner add_models(CLI::App& app);
 
 }  // namespace aeos::cli

@@ -7,8 +7,10 @@
 
 #include "app/cli/commands.hpp"
 #include "core/io/errors.hpp"
+#include "core/learn/dqn.hpp"
 
 int main(int argc, char** argv) {
+  aeos::register_dqn_scheduler();  // "dqn" joins every scheduler list
   CLI::App app{"AEOS Planner: agile Earth observation satellite scheduling"};
   app.set_version_flag("--version", "aeos 0.1.0");
   app.require_subcommand(1);
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   add(aeos::cli::add_evaluate);
   add(aeos::cli::add_render);
   add(aeos::cli::add_demo);
+  add(aeos::cli::add_train);
+  add(aeos::cli::add_models);
 
   try {
     app.parse(argc, argv);
