@@ -1,7 +1,9 @@
 // aeos train: Algorithm 1 on random case-1 instances, with a progress bar, a loss CSV, resumable
 // checkpoints, and the model file at the end.
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/progress.hpp"
@@ -9,8 +11,46 @@
 #include "core/io/files.hpp"
 #include "core/learn/dqn.hpp"
 #include "core/scenario/json_reader.hpp"
+#include "render/charts.hpp"
 
 namespace aeos::cli {
+
+namespace {
+
+// The loss and return curves of a run, from its CSV (which covers resumed runs too), with a
+// 100-episode running mean over the noisy per-episode values.
+void write_training_charts(const std::string& model) {
+  std::istringstream in(read_text_file(model + ".loss.csv"));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> ep, loss, ret;
+  while (std::getline(in, line)) {
+    double v[7];
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]) != 7)
+      continue;
+    ep.push_back(v[0]), ret.push_back(v[3]), loss.push_back(v[4]);
+  }
+  auto running_mean = [](const std::vector<double>& y) {
+    std::vector<double> m(y.size());
+    double sum = 0.0;
+    for (size_t i = 0; i < y.size(); ++i) {
+      sum += y[i];
+      if (i >= 100) sum -= y[i - 100];
+      m[i] = sum / static_cast<double>(std::min<size_t>(i + 1, 100));
+    }
+    return m;
+  };
+  render::LineChart lc{"Training loss (mean MSE per minibatch, by episode)", "episode", "loss", {}, false};
+  lc.series.push_back({"per episode", ep, loss});
+  lc.series.push_back({"100-episode mean", ep, running_mean(loss)});
+  render::write_chart_png(model + ".loss.png", lc);
+  render::LineChart rc{"Episode return (profit, -0.1 per spoiled image)", "episode", "return", {}, false};
+  rc.series.push_back({"per episode", ep, ret});
+  rc.series.push_back({"100-episode mean", ep, running_mean(ret)});
+  render::write_chart_png(model + ".return.png", rc);
+}
+
+}  // namespace
 
 Runner add_train(CLI::App& app) {
   auto c = std::make_shared<TrainConfig>();
@@ -41,7 +81,8 @@ Runner add_train(CLI::App& app) {
       std::snprintf(note, sizeof note, "eps %.3f  loss %.5f  return %.2f", e.epsilon, e.mean_loss, e.episode_return);
       bar.advance(1, note);
     });
-    std::printf("wrote %s (and %s.loss.csv): %d episodes, %lld transitions, %.1f s (%.1f s in all runs), "
+    write_training_charts(c->output);
+    std::printf("wrote %s (and %s.loss.csv, .loss.png, .return.png): %d episodes, %lld transitions, %.1f s (%.1f s in all runs), "
                 "%.0f transitions/s, final loss %.5f, %d threads%s\n",
                 c->output.c_str(), c->output.c_str(), s.episodes, s.transitions, s.wall_s, s.total_wall_s,
                 s.transitions_per_s, s.final_loss, s.threads,
