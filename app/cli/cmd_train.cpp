@@ -67,7 +67,14 @@ Runner add_train(CLI::App& app) {
   sub->add_option("--checkpoint-every", c->checkpoint_every, "Episodes between checkpoints")->default_val(100);
   sub->add_option("-o,--output", c->output, "Model file to write")->required();
   sub->add_flag("--resume", c->resume, "Continue from OUTPUT.ckpt if it exists");
-  return [c] {
+  auto plot_only = std::make_shared<bool>(false);
+  sub->add_flag("--plot-only", *plot_only, "Only redraw the loss and return charts from OUTPUT.loss.csv");
+  return [c, plot_only] {
+    if (*plot_only) {
+      write_training_charts(c->output);
+      std::printf("wrote %s.loss.png and %s.return.png\n", c->output.c_str(), c->output.c_str());
+      return 0;
+    }
     if (auto e = find_error_in_train_config(*c)) throw InputError(*e);
     std::fprintf(stderr, "training %s: N = %d, %d episodes, preset %s, seed %llu, %d torch threads\n",
                  c->output.c_str(), c->n, c->episodes, c->preset.c_str(), static_cast<unsigned long long>(c->seed),
