@@ -1,5 +1,7 @@
 // The aeos binary as a user runs it: exit codes, messages, and no output left behind on errors.
 #include <gtest/gtest.h>
+
+#include "tests/support/run_aeos.hpp"
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -14,21 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code;
-  std::string out;  // stdout and stderr together
-};
-
-RunResult run(const std::string& args) {
-  const std::string cmd = std::string(AEOS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using aeos::testing::RunResult;
+RunResult run(const std::string& args) { return aeos::testing::run_aeos(args); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

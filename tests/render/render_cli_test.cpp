@@ -1,6 +1,8 @@
 // `aeos render` and `aeos demo` as a user runs them: frame counts, both GL providers, a missing
 // ffmpeg, bad input (exit 2, nothing written).
 #include <gtest/gtest.h>
+
+#include "tests/support/run_aeos.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,21 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code;
-  std::string out;
-};
-
-RunResult run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(AEOS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using aeos::testing::RunResult;
+RunResult run(const std::string& args, const std::string& env = "") { return aeos::testing::run_aeos(args, env); }
 
 int count_files(const fs::path& d, const std::string& prefix) {
   int n = 0;
