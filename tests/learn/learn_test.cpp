@@ -164,6 +164,49 @@ TEST_F(ModelFiles, BadModelFilesAreRefusedWithTheirReason) {
             (dir / "features.pt").string() + " (aeos_meta): key 'features': 5 node features, but preset 'paper' uses 3");
 }
 
+TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterruptedOneEnds) {
+  TrainConfig c;
+  c.n = 8;
+  c.episodes = 40;
+  c.seed = 21;
+  c.learning_rate = 1e-3;
+  c.epsilon_decay = 0.95;
+  c.batch_size = 16;
+  c.replay_capacity = 200;  // small, so the ring buffer wraps before the interruption
+  c.checkpoint_every = 10;
+  c.output = (dir / "whole.pt").string();
+  train_dqn(c, nullptr);
+
+  TrainConfig cut = c;
+  cut.output = (dir / "cut.pt").string();
+  struct Interrupted {};
+  EXPECT_THROW(train_dqn(cut, [](const EpisodeLog& e) {
+                 if (e.episode == 25) throw Interrupted{};  // dies between checkpoints 20 and 30
+               }),
+               Interrupted);
+  ASSERT_TRUE(fs::exists(cut.output + ".ckpt"));
+  ASSERT_FALSE(fs::exists(cut.output));
+  cut.resume = true;
+  const TrainSummary resumed = train_dqn(cut, nullptr);
+  EXPECT_EQ(resumed.resumed_from_episode, 20);
+  EXPECT_EQ(resumed.episodes, 40);
+
+  // Same log (but for wall times) and the same greedy schedules.
+  auto log_without_time = [](const std::string& csv) {
+    std::ifstream in(csv);
+    std::string line, out;
+    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(log_without_time(cut.output + ".loss.csv"), log_without_time(c.output + ".loss.csv"));
+  const auto a = DqnPolicy::load(c.output), b = DqnPolicy::load(cut.output);
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const Instance inst = generate_instance(case_scenario(2), 20, (uint64_t{1} << 62) + seed);
+    const SchedulingGraph g(inst);
+    EXPECT_EQ(a->schedule(g).observations, b->schedule(g).observations);
+  }
+}
+
 TEST_F(ModelFiles, ShortTrainingBeatsTheUntrainedNetwork) {
   // Tiny family: 8 targets, case 1. Same init seed; one model barely trained, one 250 episodes.
   const auto before = DqnPolicy::load(trained(8, 1, 2e-3, 11, "before.pt"));
