@@ -64,6 +64,8 @@ Runner add_train(CLI::App& app) {
   sub->add_option("--batch", c->batch_size, "Minibatch size (Table II: 64)")->default_val(64);
   sub->add_option("--lr", c->learning_rate, "Learning rate (Table II: 5e-5)")->default_val(5e-5);
   sub->add_option("--replay", c->replay_capacity, "Replay memory, transitions")->default_val(20000);
+  sub->add_option("--penalty", c->penalty, "Reward of an image spoiled by the weather (the paper gives none)")
+      ->default_val(-0.1);
   sub->add_option("--checkpoint-every", c->checkpoint_every, "Episodes between checkpoints")->default_val(100);
   sub->add_option("-o,--output", c->output, "Model file to write")->required();
   sub->add_flag("--resume", c->resume, "Continue from OUTPUT.ckpt if it exists");

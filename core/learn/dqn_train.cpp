@@ -48,6 +48,7 @@ std::optional<std::string> find_error_in_train_config(const TrainConfig& c) {
   if (c.batch_size < 1 || c.batch_size > 4096) return "--batch: must be in [1, 4096]";
   if (c.replay_capacity < c.batch_size) return "--replay: must hold at least one batch";
   if (c.hidden < 1 || c.heads < 1) return "hidden width and heads must be positive";
+  if (!(c.penalty >= -10.0 && c.penalty <= 0.0)) return "--penalty: must lie in [-10, 0]";
   if (c.checkpoint_every < 1) return "--checkpoint-every: must be at least 1";
   if (c.output.empty()) return "-o: an output model file is required";
   return std::nullopt;
