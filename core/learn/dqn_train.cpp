@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <filesystem>
 #include <sstream>
 
@@ -80,13 +79,12 @@ struct Transition {
   int last = -1, action = 0;
   float reward = 0.0f;
   bool done = false;
-  std::vector<uint64_t> available;  // bitset words
+  Bitset available;
 };
 
-std::vector<int> bits_to_list(const std::vector<uint64_t>& words) {
+std::vector<int> bits_to_list(const Bitset& bits) {
   std::vector<int> out;
-  for (size_t w = 0; w < words.size(); ++w)
-    for (uint64_t x = words[w]; x; x &= x - 1) out.push_back(static_cast<int>(w * 64 + __builtin_ctzll(x)));
+  bits.for_each([&](int v) { out.push_back(v); });
   return out;
 }
 
@@ -94,12 +92,13 @@ StateView state_of(const Transition& t) { return {t.episode->graph.get(), t.last
 
 StateView next_state_of(const Transition& t) {
   const SchedulingGraph& g = *t.episode->graph;
-  std::vector<uint64_t> words = t.available;
+  Bitset next = t.available;
+  auto& words = next.words();
   const auto& succ = g.successors(t.action).words();
   for (size_t w = 0; w < words.size(); ++w) words[w] &= succ[w];
   const auto [lo, hi] = g.target_nodes(g.instance().nodes[static_cast<size_t>(t.action)].target);
-  for (int v = lo; v < hi; ++v) words[static_cast<size_t>(v) >> 6] &= ~(uint64_t{1} << (v & 63));
-  return {&g, t.action, bits_to_list(words)};
+  for (int v = lo; v < hi; ++v) next.reset(v);
+  return {&g, t.action, bits_to_list(next)};
 }
 
 int greedy_action(learn::QNetwork& net, const StateView& s, learn::FeatureSet f) {
@@ -231,7 +230,7 @@ struct Trainer {
       Transition t;
       t.episode = ep;
       t.last = env.last();
-      t.available = env.available_mask().words();
+      t.available = env.available_mask();
       t.action = action;
       const auto step = env.step(action);
       t.reward = static_cast<float>(step.reward);
@@ -274,7 +273,7 @@ struct Trainer {
                         {"memory_pos", memory_pos}, {"wall_s", wall_s},     {"log", logj}};
     archive.write("aeos_train_state", c10::IValue(state.dump()));
     const auto m = static_cast<int64_t>(memory.size());
-    const int64_t words = m ? static_cast<int64_t>(memory[0].available.size()) : 0;
+    const int64_t words = m ? static_cast<int64_t>(memory[0].available.words().size()) : 0;
     torch::Tensor ints = torch::zeros({m, 4}, torch::kInt64), avail = torch::zeros({m, words}, torch::kInt64);
     torch::Tensor rewards = torch::zeros({m}, torch::kFloat32);
     auto ia = ints.accessor<int64_t, 2>();
@@ -283,7 +282,7 @@ struct Trainer {
     for (int64_t k = 0; k < m; ++k) {
       const Transition& t = memory[static_cast<size_t>(k)];
       ia[k][0] = t.episode->index, ia[k][1] = t.last, ia[k][2] = t.action, ia[k][3] = t.done;
-      for (int64_t w = 0; w < words; ++w) aa[k][w] = static_cast<int64_t>(t.available[static_cast<size_t>(w)]);
+      for (int64_t w = 0; w < words; ++w) aa[k][w] = static_cast<int64_t>(t.available.words()[static_cast<size_t>(w)]);
       ra[k] = t.reward;
     }
     archive.write("replay_ints", ints);
@@ -341,7 +340,11 @@ struct Trainer {
       Transition t;
       t.episode = ep;
       t.last = static_cast<int>(ia[k][1]), t.action = static_cast<int>(ia[k][2]), t.done = ia[k][3] != 0;
-      for (int64_t w = 0; w < avail.size(1); ++w) t.available.push_back(static_cast<uint64_t>(aa[k][w]));
+      t.available = Bitset(ep->graph->size());
+      auto& words = t.available.words();
+      if (static_cast<int64_t>(words.size()) != avail.size(1))
+        throw InputError(path + ": replay memory does not fit the regenerated instances");
+      for (int64_t w = 0; w < avail.size(1); ++w) words[static_cast<size_t>(w)] = static_cast<uint64_t>(aa[k][w]);
       t.reward = ra[k];
       memory.push_back(std::move(t));
     }
