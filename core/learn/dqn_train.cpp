@@ -9,6 +9,8 @@
 // states padded to the largest of them, and one over their next states.
 #include <torch/torch.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -109,7 +111,18 @@ int greedy_action(learn::QNetwork& net, const StateView& s, learn::FeatureSet f)
   return s.available[static_cast<size_t>(pos - 1)];
 }
 
-constexpr size_t kChunk = 8;  // states per padded forward within a minibatch (fastest measured here)
+// States per padded forward within a minibatch: 8 and 16 measured the same here (within the 10 %
+// run-to-run noise), 64 in one chunk was 35 % slower.
+constexpr size_t kChunk = 8;
+
+// Every forward and backward allocates and frees tensors of a few hundred kB; above glibc's default
+// mmap threshold each one is a fresh mapping and a storm of page faults (11 % of training time,
+// measured with perf). Keeping them on the heap raised throughput from 49 to 61-70 transitions/s.
+void keep_tensor_buffers_on_heap() {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+}
 
 struct Trainer {
   const TrainConfig& c;
@@ -367,6 +380,7 @@ std::string loss_csv(const std::vector<EpisodeLog>& log) {
 TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const EpisodeLog&)>& on_episode) {
   if (auto e = find_error_in_train_config(c)) throw InputError(*e);
   learn::set_compute_threads(c.threads);
+  keep_tensor_buffers_on_heap();
   Trainer tr(c);
   const std::string ckpt = c.output + ".ckpt";
   TrainSummary sum;
