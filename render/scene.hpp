@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scenario/instance.hpp"
@@ -33,6 +34,18 @@ uint32_t target_state_color(const Palette& p, TargetState s);
 struct SceneOptions {
   double slew_power_w = 100.0;  ///< for the running energy-waste metric
   std::string title;            ///< shown at the right of the heads-up line (e.g. scenario, N, seed)
+};
+
+/// How a frame looks at the scene. The defaults are the headless frames' view; the studio changes
+/// them (pan, zoom, selection) without a second renderer.
+struct FrameView {
+  bool follow_satellite = true;  ///< zoomed view centred on the satellite's sub-point
+  StripKm center;                ///< centre of the zoomed view when not following
+  double zoom = 1.0;             ///< magnification of the zoomed view (1: the whole field of regard)
+  /// Time span of the timeline; t1 <= t0 means [0, max(period, t)].
+  double timeline_t0_s = 0.0, timeline_t1_s = 0.0;
+  int selected_target = -1;  ///< ringed in every panel, its timeline lane lit
+  int hovered_target = -1;   ///< thin ring
 };
 
 class Scene {
@@ -84,17 +97,34 @@ class SceneRenderer {
   const Palette& palette() const { return palette_; }
   WorldProjection world_projection() const { return {layout_.world}; }
   /// Draws the whole frame at t into the canvas's current frame.
-  void draw(ImDrawList* dl, double t_s) const;
+  void draw(ImDrawList* dl, double t_s, const FrameView& view = {}) const;
   /// begin_frame + draw + end_frame.
-  void render(double t_s) const;
+  void render(double t_s, const FrameView& view = {}) const;
+
+  // Where things are in a frame (pure; the studio's mouse handling and the tests use them).
+  /// The zoomed view at t for `view`.
+  StripView zoom_view(double t_s, const FrameView& view) const;
+  /// The timeline's time span [t0, t1] at t for `view`.
+  std::pair<double, double> timeline_span(double t_s, const FrameView& view) const;
+  /// Pixel column of time t on the timeline, and its inverse.
+  float timeline_x(double t, double t_s, const FrameView& view) const;
+  double timeline_t_at(float x, double t_s, const FrameView& view) const;
+  /// The target under pixel p (zoomed view marker, world-map dot or timeline bar), or -1.
+  int target_at(Px p, double t_s, const FrameView& view) const;
 
  private:
   void build_weather_raster(double t_from_s, double t_to_s);
   void draw_hud(ImDrawList* dl, double t_s) const;
-  void draw_zoom(ImDrawList* dl, double t_s) const;
-  void draw_world(ImDrawList* dl, double t_s) const;
+  void draw_zoom(ImDrawList* dl, double t_s, const FrameView& view) const;
+  void draw_world(ImDrawList* dl, double t_s, const FrameView& view) const;
   void draw_legend(ImDrawList* dl) const;
-  void draw_timeline(ImDrawList* dl, double t_s) const;
+  void draw_timeline(ImDrawList* dl, double t_s, const FrameView& view) const;
+  float marker_half_px(const StripView& v) const;
+  /// Timeline geometry: the strip between `top` and `bottom`, lanes of `lane_h`.
+  struct TimelineBox {
+    float left, right, top, bottom, lane_h;
+  };
+  TimelineBox timeline_box() const;
 
   Canvas& canvas_;
   const Scene& scene_;

@@ -270,18 +270,91 @@ void SceneRenderer::build_weather_raster(double t_from_s, double t_to_s) {
 
 // [SECTION] panels -----------------------------------------------------------------------------
 
-void SceneRenderer::render(double t_s) const {
+void SceneRenderer::render(double t_s, const FrameView& view) const {
   ImDrawList* dl = canvas_.begin_frame();
-  draw(dl, t_s);
+  draw(dl, t_s, view);
   canvas_.end_frame(kPanelBackground);
 }
 
-void SceneRenderer::draw(ImDrawList* dl, double t_s) const {
-  draw_zoom(dl, t_s);
-  draw_world(dl, t_s);
+void SceneRenderer::draw(ImDrawList* dl, double t_s, const FrameView& view) const {
+  draw_zoom(dl, t_s, view);
+  draw_world(dl, t_s, view);
   draw_legend(dl);
-  draw_timeline(dl, t_s);
+  draw_timeline(dl, t_s, view);
   draw_hud(dl, t_s);
+}
+
+StripView SceneRenderer::zoom_view(double t_s, const FrameView& view) const {
+  StripView v = scene_.zoom_view(layout_, t_s);
+  if (!view.follow_satellite) v.center = view.center;
+  if (view.zoom > 0.0) v.km_per_px /= view.zoom;
+  return v;
+}
+
+std::pair<double, double> SceneRenderer::timeline_span(double t_s, const FrameView& view) const {
+  if (view.timeline_t1_s > view.timeline_t0_s) return {view.timeline_t0_s, view.timeline_t1_s};
+  return {0.0, std::max(scene_.t_end_s(), t_s)};
+}
+
+SceneRenderer::TimelineBox SceneRenderer::timeline_box() const {
+  const float s = layout_.scale;
+  const Rect& r = layout_.timeline;
+  const float px = canvas_.font_px(FontSize::kSmall);
+  TimelineBox b{r.x0 + 8.0f * s, r.x1 - 8.0f * s, r.y0 + px + 8.0f * s, r.y1 - px - 8.0f * s, 0.0f};
+  b.lane_h = (b.bottom - b.top) / static_cast<float>(lanes_);
+  return b;
+}
+
+float SceneRenderer::timeline_x(double t, double t_s, const FrameView& view) const {
+  const auto [a, z] = timeline_span(t_s, view);
+  const TimelineBox b = timeline_box();
+  return b.left + static_cast<float>((t - a) / (z - a)) * (b.right - b.left);
+}
+
+double SceneRenderer::timeline_t_at(float x, double t_s, const FrameView& view) const {
+  const auto [a, z] = timeline_span(t_s, view);
+  const TimelineBox b = timeline_box();
+  return a + static_cast<double>((x - b.left) / (b.right - b.left)) * (z - a);
+}
+
+float SceneRenderer::marker_half_px(const StripView& v) const {
+  return std::max(5.0f * layout_.scale,
+                  static_cast<float>(0.5 * scene_.instance().scenario.targets.side_km / v.km_per_px));
+}
+
+int SceneRenderer::target_at(Px p, double t_s, const FrameView& view) const {
+  const Instance& inst = scene_.instance();
+  int best = -1;
+  float best_d = 1e30f;
+  auto consider = [&](int i, float d, float reach) {
+    if (d <= reach && d < best_d) best = i, best_d = d;
+  };
+  if (layout_.zoom.contains(p)) {
+    const StripView v = zoom_view(t_s, view);
+    const float reach = marker_half_px(v) + 3.0f * layout_.scale;
+    for (int i = 0; i < inst.n_targets(); ++i) {
+      const Px c = v.to_px(scene_.target_km_[static_cast<size_t>(i)]);
+      consider(i, std::max(std::abs(c.x - p.x), std::abs(c.y - p.y)), reach);
+    }
+  } else if (layout_.world.contains(p)) {
+    const WorldProjection wp{layout_.world};
+    for (int i = 0; i < inst.n_targets(); ++i) {
+      const Px c = wp.to_px(inst.targets[static_cast<size_t>(i)].center);
+      consider(i, std::hypot(c.x - p.x, c.y - p.y), 4.0f * layout_.scale);
+    }
+  } else if (layout_.timeline.contains(p)) {
+    const TimelineBox b = timeline_box();
+    const int lane = static_cast<int>(std::floor((p.y - b.top) / b.lane_h));
+    const float slack = 3.0f * layout_.scale;
+    for (int i = 0; i < inst.n_targets(); ++i) {
+      if (lane_[static_cast<size_t>(i)] != lane) continue;
+      const Window& w = inst.targets[static_cast<size_t>(i)].window;
+      const float x0 = timeline_x(w.start_s, t_s, view), x1 = timeline_x(w.end_s, t_s, view);
+      const float d = p.x < x0 ? x0 - p.x : p.x > x1 ? p.x - x1 : 0.0f;
+      consider(i, d, slack);
+    }
+  }
+  return best;
 }
 
 void SceneRenderer::draw_hud(ImDrawList* dl, double t_s) const {
@@ -306,11 +379,11 @@ void SceneRenderer::draw_hud(ImDrawList* dl, double t_s) const {
               Align::kRight);
 }
 
-void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s) const {
+void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view) const {
   const float s = layout_.scale;
   const Rect& r = layout_.zoom;
   const Instance& inst = scene_.instance();
-  const StripView v = scene_.zoom_view(layout_, t_s);
+  const StripView v = zoom_view(t_s, view);
   auto P = [&](const StripKm& k) { return iv(v.to_px(k)); };
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   // Ocean only where the raster does not reach (it covers the whole view during its span).
@@ -394,7 +467,7 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s) const {
     }
   // Targets (marker size: the true 5 km square, at least 8 design pixels), then their order labels
   // where they fit without overlapping another.
-  const float half = std::max(5.0f * s, static_cast<float>(0.5 * inst.scenario.targets.side_km / v.km_per_px));
+  const float half = marker_half_px(v);
   std::vector<Rect> placed;
   ImFont* fsm = canvas_.font(FontSize::kSmall);
   const float fpx = canvas_.font_px(FontSize::kSmall);
@@ -420,13 +493,22 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s) const {
     dl->AddRectFilled(ImVec2(lr.x0 - 1, lr.y0), ImVec2(lr.x1 + 1, lr.y1), rgb(0x000000, 140));
     draw_text(dl, fsm, fpx, lr.x0, lr.y0, rgb(palette_.text), label);
   }
+  // Selection and hover rings.
+  for (int i : {view.hovered_target, view.selected_target}) {
+    if (i < 0 || i >= inst.n_targets()) continue;
+    const ImVec2 c = P(scene_.target_km_[static_cast<size_t>(i)]);
+    const bool sel = i == view.selected_target;
+    dl->AddCircle(c, half * 1.6f + 6.0f * s, rgb(0x000000), 32, (sel ? 5.0f : 3.5f) * s);
+    dl->AddCircle(c, half * 1.6f + 6.0f * s, rgb(palette_.cursor, sel ? 255 : 180), 32, (sel ? 2.5f : 1.5f) * s);
+  }
   // Satellite.
   dl->AddCircleFilled(sat, 7.0f * s, rgb(0x000000), 24);
   dl->AddCircleFilled(sat, 5.5f * s, rgb(palette_.satellite), 24);
   dl->PopClipRect();
   draw_panel_frame(dl, r, palette_, s);
-  draw_panel_title(dl, canvas_, r,  palette_,
-                   "Following the satellite: flight direction up, " + fmt("%.1f", v.km_per_px) + " km/px");
+  draw_panel_title(dl, canvas_, r, palette_,
+                   std::string(view.follow_satellite ? "Following the satellite" : "Free view") +
+                       ": flight direction up, " + fmt("%.1f", v.km_per_px) + " km/px");
   // Scale bar, 200 km.
   const float bar = static_cast<float>(200.0 / v.km_per_px);
   const ImVec2 b0(r.x1 - 16.0f * s - bar, r.y1 - 14.0f * s);
@@ -436,7 +518,7 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s) const {
   draw_text(dl, fsm, fpx, b0.x + 0.5f * bar, b0.y - fpx - 4.0f * s, rgb(palette_.text), "200 km", Align::kCenter);
 }
 
-void SceneRenderer::draw_world(ImDrawList* dl, double t_s) const {
+void SceneRenderer::draw_world(ImDrawList* dl, double t_s, const FrameView& view) const {
   const float s = layout_.scale;
   const Rect& r = layout_.world;
   const WorldProjection wp{r};
@@ -480,8 +562,12 @@ void SceneRenderer::draw_world(ImDrawList* dl, double t_s) const {
   for (int i = 0; i < inst.n_targets(); ++i)
     dl->AddCircleFilled(iv(wp.to_px(inst.targets[static_cast<size_t>(i)].center)), 1.8f * s,
                         rgb(target_state_color(palette_, scene_.state_at(i, t_s))), 8);
+  if (view.selected_target >= 0 && view.selected_target < inst.n_targets()) {
+    const ImVec2 c = iv(wp.to_px(inst.targets[static_cast<size_t>(view.selected_target)].center));
+    dl->AddCircle(c, 5.0f * s, rgb(palette_.cursor), 16, 2.0f * s);
+  }
   // Footprint of the zoomed view.
-  const StripView v = scene_.zoom_view(layout_, t_s);
+  const StripView v = zoom_view(t_s, view);
   pts.clear();
   const Rect& z = layout_.zoom;
   for (int k = 0; k < 4; ++k)
@@ -542,30 +628,41 @@ void SceneRenderer::draw_legend(ImDrawList* dl) const {
   draw_panel_frame(dl, r, palette_, s);
 }
 
-void SceneRenderer::draw_timeline(ImDrawList* dl, double t_s) const {
+void SceneRenderer::draw_timeline(ImDrawList* dl, double t_s, const FrameView& view) const {
   const float s = layout_.scale;
   const Rect& r = layout_.timeline;
   const Instance& inst = scene_.instance();
   dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(0x0B1520));
+  dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   ImFont* f = canvas_.font(FontSize::kSmall);
   const float px = canvas_.font_px(FontSize::kSmall);
-  const double t_end = std::max(scene_.t_end_s(), t_s);
-  const float left = r.x0 + 8.0f * s, right = r.x1 - 8.0f * s;
-  const float top = r.y0 + px + 8.0f * s, bottom = r.y1 - px - 8.0f * s;
-  auto X = [&](double t) { return left + static_cast<float>(t / t_end) * (right - left); };
+  const auto [t_a, t_z] = timeline_span(t_s, view);
+  const TimelineBox box = timeline_box();
+  const float left = box.left, right = box.right, top = box.top, bottom = box.bottom;
+  auto X = [&](double t) { return left + static_cast<float>((t - t_a) / (t_z - t_a)) * (right - left); };
   draw_text(dl, f, px, r.x0 + 6.0f * s, r.y0 + 3.0f * s, rgb(palette_.text),
             "Timeline: visible windows (bars), candidate times (ticks), chosen captures (diamonds), t (cursor)");
-  // Time axis.
-  for (double tk = 0.0; tk <= t_end + 1e-9; tk += 100.0) {
+  // Time axis: labelled major ticks at a round step giving at most 9 labels, minor ticks halfway.
+  double major = 1.0;
+  for (double m : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 5000.0}) {
+    major = m;
+    if ((t_z - t_a) / m <= 9.0) break;
+  }
+  const double minor = 0.5 * major;
+  for (double tk = std::ceil(t_a / minor) * minor; tk <= t_z + 1e-9; tk += minor) {
     const float x = X(tk);
-    const bool major = std::fmod(tk, 200.0) < 1e-9;
-    dl->AddLine(ImVec2(x, bottom), ImVec2(x, bottom + (major ? 5.0f : 3.0f) * s), rgb(palette_.text_dim), 1.0f * s);
-    if (major) draw_text(dl, f, px, x, bottom + 5.0f * s, rgb(palette_.text_dim), fmt("%.0f s", tk), Align::kCenter);
+    const bool is_major = std::fmod(std::abs(tk) + 1e-9, major) < 1e-6;
+    dl->AddLine(ImVec2(x, bottom), ImVec2(x, bottom + (is_major ? 5.0f : 3.0f) * s), rgb(palette_.text_dim), 1.0f * s);
+    if (is_major) draw_text(dl, f, px, x, bottom + 5.0f * s, rgb(palette_.text_dim), fmt("%.0f s", tk), Align::kCenter);
   }
   dl->AddLine(ImVec2(left, bottom), ImVec2(right, bottom), rgb(palette_.text_dim), 1.0f * s);
   // Flown part shaded.
-  dl->AddRectFilled(ImVec2(left, top), ImVec2(X(t_s), bottom), rgb(0xFFFFFF, 14));
-  const float lane_h = (bottom - top) / static_cast<float>(lanes_);
+  dl->AddRectFilled(ImVec2(std::max(left, X(t_a)), top), ImVec2(std::min(right, X(t_s)), bottom), rgb(0xFFFFFF, 14));
+  const float lane_h = box.lane_h;
+  if (view.selected_target >= 0 && view.selected_target < inst.n_targets()) {
+    const float y = top + static_cast<float>(lane_[static_cast<size_t>(view.selected_target)]) * lane_h;
+    dl->AddRectFilled(ImVec2(left, y), ImVec2(right, y + lane_h), rgb(palette_.cursor, 40));
+  }
   const float bar_h = std::max(2.0f, 0.55f * lane_h);
   for (int i = 0; i < inst.n_targets(); ++i) {
     const Target& tg = inst.targets[static_cast<size_t>(i)];
@@ -590,9 +687,17 @@ void SceneRenderer::draw_timeline(ImDrawList* dl, double t_s) const {
     dl->AddConvexPolyFilled(q, 4, col);
     dl->AddPolyline(q, 4, rgb(0x000000), ImDrawFlags_Closed, 1.0f * s);
   }
+  if (view.selected_target >= 0 && view.selected_target < inst.n_targets()) {
+    const Target& tg = inst.targets[static_cast<size_t>(view.selected_target)];
+    const float y = top + (static_cast<float>(lane_[static_cast<size_t>(view.selected_target)]) + 0.5f) * lane_h;
+    dl->AddRect(ImVec2(X(tg.window.start_s) - 2.0f * s, y - 0.5f * bar_h - 2.0f * s),
+                ImVec2(X(tg.window.end_s) + 2.0f * s, y + 0.5f * bar_h + 2.0f * s), rgb(palette_.cursor), 0.0f, 0,
+                1.5f * s);
+  }
   // Cursor.
   const float xc = X(t_s);
   dl->AddLine(ImVec2(xc, top - 2.0f * s), ImVec2(xc, bottom), rgb(palette_.cursor), 2.0f * s);
+  dl->PopClipRect();
   draw_panel_frame(dl, r, palette_, s);
 }
 

@@ -41,3 +41,12 @@ if(AEOS_BUILD_BENCH)
   target_link_libraries(aeos_bench PRIVATE aeos_core aeos_learn benchmark::benchmark benchmark::benchmark_main)
   set_target_properties(aeos_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# The studio under Xvfb: label `studio`. One X server at a time (xvfb-run -a races when two start
+# together), hence the resource lock.
+add_executable(studio_tests studio/studio_test.cpp)
+target_link_libraries(studio_tests PRIVATE aeos_render GTest::gtest GTest::gtest_main)
+target_compile_definitions(studio_tests PRIVATE AEOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEOS_BINARY="$<TARGET_FILE:aeos>" AEOS_STUDIO="$<TARGET_FILE:aeos-studio>")
+add_dependencies(studio_tests aeos aeos-studio)
+gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio RESOURCE_LOCK xvfb TIMEOUT 300)

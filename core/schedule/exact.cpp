@@ -70,6 +70,7 @@ Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& op
     const Node& nv = nodes[static_cast<size_t>(v)];
     const double t_v = nv.t_s;
     if (!truncated && (elapsed() > options.time_limit_s || created > options.max_labels)) truncated = true;
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
 
     // Predecessors among useful nodes: earlier nodes with an edge to v.
     preds.clear();

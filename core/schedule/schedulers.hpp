@@ -1,7 +1,9 @@
 // Every scheduler behind one interface: a name, and a function from an instance (and its graph)
 // to a schedule. The baselines of Sec. VI, a weather-aware greedy reference, and the exact optimum.
 #pragma once
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,13 @@ struct SchedulerOptions {
   double time_limit_s = 60.0;  ///< `exact`: past this, return the best schedule with bound and gap
   long long max_labels = 50'000'000;  ///< `exact`: memory guard (about 40 bytes a label)
   std::string model_path;             ///< `dqn`: model file (empty: the shipped default)
+  /// When set and true, long solvers (`exact`) stop and throw Cancelled (the studio's cancel button).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// A run stopped by SchedulerOptions::cancel; it returns no schedule.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 /// MaxResolution (Sec. VI): each target only at the middle of its window (its sharpest view);
