@@ -6,7 +6,8 @@ function(aeos_test name)
   target_link_libraries(${name} PRIVATE aeos_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     AEOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AEOS_BINARY="$<TARGET_FILE:aeos>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  aeos_sanitize(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endfunction()
 
 aeos_test(geometry_tests
@@ -17,7 +18,7 @@ aeos_test(weather_tests
 aeos_test(scenario_tests
   scenario/scenario_test.cpp scenario/bad_input_test.cpp scenario/instance_test.cpp)
 aeos_test(schedule_tests schedule/schedulers_test.cpp schedule/environment_test.cpp)
-aeos_test(cli_tests cli/cli_test.cpp)
+aeos_test(cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
 
 # The learned scheduler (torch): its own executable and CTest label so it can be run or skipped apart.
 find_package(Torch REQUIRED)

@@ -162,6 +162,12 @@ Instance instance_from_json(const Json& j, const std::string& file) {
     q.finish();
     inst.nodes.push_back(n);
   }
+  // Every target has exactly K candidates, as generation makes them (the schedulers rely on it).
+  for (size_t t = 0; t < per_target.size(); ++t)
+    if (per_target[t] != k_max)
+      r.fail("nodes", "target " + std::to_string(t) + " has " + std::to_string(per_target[t]) +
+                          " candidate nodes, expected " + std::to_string(k_max) +
+                          " (scenario.targets.candidates_per_window)");
   r.finish();
   return inst;
 }

@@ -35,7 +35,9 @@ Schedule schedule_max_resolution(const SchedulingGraph& graph) {
     int& b = best[static_cast<size_t>(inst.nodes[static_cast<size_t>(v)].target)];
     if (b < 0 || inst.nodes[static_cast<size_t>(v)].gsd_m < inst.nodes[static_cast<size_t>(b)].gsd_m) b = v;
   }
-  std::vector<int> order = best;
+  std::vector<int> order;  // a target without candidates (not a loadable instance) is skipped
+  for (int v : best)
+    if (v >= 0) order.push_back(v);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return inst.nodes[static_cast<size_t>(a)].gsd_m < inst.nodes[static_cast<size_t>(b)].gsd_m;
   });

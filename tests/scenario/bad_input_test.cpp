@@ -162,5 +162,26 @@ TEST_F(BadInstance, EachBrokenFieldIsNamed) {
   EXPECT_EQ(error_of(j), "inst.json: key 'extra': unknown key");
 }
 
+// Regression (fuzz_instance, tests/fuzz/corpus/instance/regress_target_without_nodes.json): an
+// instance whose last targets had no candidate nodes loaded, and schedule_max_resolution then read
+// inst.nodes[-1].
+TEST_F(BadInstance, EveryTargetNeedsItsKCandidates) {
+  Json j = good;
+  for (int i = 0; i < 3; ++i) j["nodes"].erase(j["nodes"].size() - 1);
+  EXPECT_EQ(error_of(j), "inst.json: key 'nodes': target 4 has 0 candidate nodes, expected 3 "
+                         "(scenario.targets.candidates_per_window)");
+  j = good;
+  j["nodes"].erase(j["nodes"].size() - 1);
+  EXPECT_EQ(error_of(j), "inst.json: key 'nodes': target 4 has 2 candidate nodes, expected 3 "
+                         "(scenario.targets.candidates_per_window)");
+  const std::string crash = std::string(AEOS_SOURCE_DIR) + "/tests/fuzz/corpus/instance/regress_target_without_nodes.json";
+  try {
+    load_instance_file(crash);
+    ADD_FAILURE() << "loaded " << crash;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("candidate nodes, expected 3"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace aeos

@@ -177,3 +177,22 @@ TEST(Metrics, CountsDiscardedImagesAndWastedManoeuvres) {
 
 }  // namespace
 }  // namespace aeos
+
+namespace aeos {
+namespace {
+
+// Regression (fuzz_instance): schedule_max_resolution read inst.nodes[-1] for a target without
+// candidate nodes. The loader now refuses such instances; the schedulers skip the target anyway.
+TEST(Schedulers, TargetsWithoutCandidatesAreSkippedNotRead) {
+  Instance inst = generate_instance(Scenario{}, 6, 2);
+  inst.nodes.erase(inst.nodes.begin() + 12, inst.nodes.end());  // targets 4 and 5 lose their nodes
+  const SchedulingGraph graph(inst);
+  for (const std::string& algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
+    const Schedule s = run_scheduler(algo, graph);
+    for (const Observation& o : s.observations) EXPECT_LT(o.node.target, 4) << algo;
+    EXPECT_TRUE(check_schedule(inst, s).empty()) << algo << "\n" << join(check_schedule(inst, s));
+  }
+}
+
+}  // namespace
+}  // namespace aeos
