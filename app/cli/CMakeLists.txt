@@ -2,6 +2,7 @@
 # OpenGL through OSMesa or EGL).
 add_executable(aeos
   main.cpp
+  command_line.cpp
   cmd_generate.cpp
   cmd_inspect.cpp
   cmd_schedule.cpp

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/validators.hpp"
 #include "app/cli/progress.hpp"
 #include "core/io/errors.hpp"
 #include "core/io/files.hpp"
@@ -83,7 +84,7 @@ Runner add_demo(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("demo", "The main job: every scheduler on the default scenario, with a report");
   sub->add_option("-o,--output", opt->out, "Report folder (replaced when the run succeeds)")->default_val("out/demo");
   sub->add_option("--n", opt->n, "Number of targets")->default_val(100)->check(CLI::Range(1, 2000));
-  sub->add_option("--seed", opt->seed, "Instance seed")->default_val(1);
+  sub->add_option("--seed", opt->seed, "Instance seed")->default_val(1)->check(seed_validator());
   sub->add_option("--gl", opt->gl, "Offscreen OpenGL: osmesa or egl")->default_val("osmesa");
   sub->add_option("--video-size", opt->size, "Video frame size")->default_val("960x540");
   sub->add_option("--fps", opt->fps, "Video frames per second")->default_val(30)->check(CLI::Range(1, 120));

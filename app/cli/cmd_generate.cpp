@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/validators.hpp"
 #include "core/io/files.hpp"
 #include "core/scenario/instance_json.hpp"
 #include "core/scenario/instance_stats.hpp"
@@ -19,7 +20,7 @@ Runner add_generate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("generate", "Draw an instance (targets, windows, weather, candidate nodes)");
   sub->add_option("--scenario", opt->scenario, "Scenario JSON file (default: the embedded default scenario)");
   sub->add_option("--n", opt->n, "Number of targets N")->default_val(40)->check(CLI::Range(1, kMaxTargets));
-  sub->add_option("--seed", opt->seed, "Seed of the instance (targets and weather)")->default_val(1);
+  sub->add_option("--seed", opt->seed, "Seed of the instance (targets and weather)")->default_val(1)->check(seed_validator());
   sub->add_option("-o,--output", opt->output, "Instance JSON to write")->required();
   return [opt] {
     const Scenario s = opt->scenario.empty() ? default_scenario() : load_scenario_file(opt->scenario);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/validators.hpp"
 #include "core/io/files.hpp"
 #include "core/scenario/instance_json.hpp"
 #include "core/schedule/check.hpp"
@@ -27,11 +28,11 @@ Runner add_schedule(CLI::App& app) {
   sub->add_option("--csv", opt->csv, "Also write the observations as CSV");
   sub->add_option("--time-limit", opt->time_limit_s, "exact: seconds before it returns its best with a bound")
       ->default_val(60.0)
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   sub->add_option("--model", opt->model, "dqn: model file (default: the shipped N = 40 model)");
   sub->add_option("--slew-power", opt->slew_power_w, "Power drawn while slewing, W (energy metrics)")
       ->default_val(100.0)
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   return [opt] {
     const Instance inst = load_instance_file(opt->input);
     const SchedulingGraph graph(inst);

@@ -39,7 +39,10 @@ std::optional<std::string> find_error_in_eval_config(const EvalConfig& c) {
     }
   }
   if (!(c.time_limit_s > 0.0)) return "--time-limit: must be positive";
+  // Infinity would be written to config.json as null, and the run could then never be resumed.
+  if (!std::isfinite(c.time_limit_s)) return "--time-limit: must be a finite number of seconds";
   if (!(c.slew_power_w > 0.0)) return "--slew-power: must be positive";
+  if (!std::isfinite(c.slew_power_w)) return "--slew-power: must be a finite number of watts";
   return std::nullopt;
 }
 
