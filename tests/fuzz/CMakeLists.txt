@@ -23,9 +23,21 @@ aeos_fuzz_target(fuzz_instance fuzz_instance.cpp)
 aeos_fuzz_target(fuzz_schedule fuzz_schedule.cpp)
 aeos_fuzz_target(fuzz_eval_csv fuzz_eval_csv.cpp)
 
-# The command line: the real subcommand registrations (app/cli), parsed and never run.
+# The command line: the real subcommand registrations (app/cli), parsed and never run. Two pieces
+# cannot be compiled by clang 14 and are left out: aeos_learn (LibTorch's headers fail in C++20
+# mode: std::vector<c10::IValue> of an incomplete type) and render/scene_draw.cpp (its lambdas
+# capture structured bindings, which clang supports from version 16). learn_stub.cpp registers a
+# "dqn" that throws, so the scheduler list is the real one; every other symbol of the two stays
+# unresolved, which a non-PIE link turns into address 0 (it would crash if called; the fuzzer only
+# parses and never runs a subcommand).
 set(cli ${PROJECT_SOURCE_DIR}/app/cli)
-aeos_fuzz_target(fuzz_cli fuzz_cli.cpp ${cli}/command_line.cpp ${cli}/cmd_generate.cpp ${cli}/cmd_inspect.cpp
-  ${cli}/cmd_schedule.cpp ${cli}/cmd_evaluate.cpp ${cli}/cmd_train.cpp ${cli}/cmd_render.cpp ${cli}/cmd_demo.cpp)
+aeos_fuzz_target(fuzz_cli fuzz_cli.cpp learn_stub.cpp ${cli}/command_line.cpp ${cli}/cmd_generate.cpp
+  ${cli}/cmd_inspect.cpp ${cli}/cmd_schedule.cpp ${cli}/cmd_evaluate.cpp ${cli}/cmd_train.cpp
+  ${cli}/cmd_render.cpp ${cli}/cmd_demo.cpp)
 find_package(OpenMP REQUIRED)
-target_link_libraries(fuzz_cli PRIVATE aeos_learn aeos_render_offscreen CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(fuzz_cli PRIVATE aeos_render_offscreen CLI11::CLI11 OpenMP::OpenMP_CXX)
+get_target_property(render_sources aeos_render SOURCES)
+list(FILTER render_sources EXCLUDE REGEX "scene_draw\\.cpp$")
+set_property(TARGET aeos_render PROPERTY SOURCES ${render_sources})
+target_link_options(fuzz_cli PRIVATE -no-pie -Wl,--unresolved-symbols=ignore-all)
+set_target_properties(fuzz_cli PROPERTIES POSITION_INDEPENDENT_CODE OFF)
