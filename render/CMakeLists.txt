@@ -28,7 +28,7 @@ add_library(aeos_render STATIC
   projection.cpp
   scene.cpp
   scene_draw.cpp
-  texture_target.cpp
+  readback.cpp
 )
 # The backend sees our table instead of a GL header or its own dlopen loader.
 set_source_files_properties(${AEOS_IMGUI_GL3_SOURCE} PROPERTIES

@@ -66,6 +66,23 @@ void Canvas::end_frame(uint32_t clear_rgb) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+void Canvas::end_frame_at(int x0, int y0, int target_w, int target_h, uint32_t clear_rgb) {
+  ImGui::Render();
+  ImDrawData* dd = ImGui::GetDrawData();
+  // The backend maps [DisplayPos, DisplayPos + DisplaySize] onto the whole viewport and offsets
+  // the clip rectangles by DisplayPos, so shifting DisplayPos places the frame at (x0, y0).
+  dd->DisplayPos = ImVec2(static_cast<float>(-x0), static_cast<float>(-y0));
+  dd->DisplaySize = ImVec2(static_cast<float>(target_w), static_cast<float>(target_h));
+  glViewport(0, 0, target_w, target_h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, target_h - y0 - height_, width_, height_);
+  glClearColor(static_cast<float>((clear_rgb >> 16) & 0xFF) / 255.0f, static_cast<float>((clear_rgb >> 8) & 0xFF) / 255.0f,
+               static_cast<float>(clear_rgb & 0xFF) / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  ImGui_ImplOpenGL3_RenderDrawData(dd);
+}
+
 Texture::Texture(int width, int height, const uint8_t* rgba, bool linear) : width_(width), height_(height) {
   GLint last = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &last);

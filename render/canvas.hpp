@@ -34,6 +34,10 @@ class Canvas {
   ImDrawList* begin_frame();
   /// Clears the bound framebuffer to clear_rgb (sRGB hex) and renders the frame into it.
   void end_frame(uint32_t clear_rgb);
+  /// Renders the frame into the rectangle of the bound framebuffer (target_w x target_h pixels)
+  /// whose top-left pixel is (x0, y0), clearing only that rectangle: how the studio draws a scene
+  /// straight into its window, with no texture to copy.
+  void end_frame_at(int x0, int y0, int target_w, int target_h, uint32_t clear_rgb);
 
  private:
   int width_, height_;

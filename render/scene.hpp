@@ -100,6 +100,9 @@ class SceneRenderer {
   void draw(ImDrawList* dl, double t_s, const FrameView& view = {}) const;
   /// begin_frame + draw + end_frame.
   void render(double t_s, const FrameView& view = {}) const;
+  /// The same frame into the rectangle at (x0, y0) of a target_w x target_h framebuffer (the
+  /// studio window), see Canvas::end_frame_at.
+  void render_at(int x0, int y0, int target_w, int target_h, double t_s, const FrameView& view) const;
 
   // Where things are in a frame (pure; the studio's mouse handling and the tests use them).
   /// The zoomed view at t for `view`.
@@ -136,10 +139,11 @@ class SceneRenderer {
   // Turbulence cells above the threshold over the raster span: hot_[(ix - tix0) * ny + (iy - tiy0)].
   std::vector<uint8_t> hot_;
   int64_t tix0_ = 0, tix1_ = 0, tiy0_ = 0, tiy1_ = 0;
-  std::unique_ptr<Texture> world_land_tex_;
+  std::unique_ptr<Texture> world_land_tex_;  ///< land + coastlines, at the world panel's pixels
+  int world_ox_ = 0, world_oy_ = 0;          ///< its top-left pixel
   std::vector<std::vector<StripKm>> coast_km_;         ///< coastline arcs in strip km (split at wraps)
   std::vector<std::array<double, 4>> coast_bbox_;      ///< along min/max, cross min/max
-  std::vector<std::vector<Px>> coast_world_px_;        ///< coastline arcs on the world map, simplified
+  std::vector<std::vector<Px>> coast_world_px_;        ///< coastline arcs on the world map (until baked)
   std::vector<double> track_t_;                        ///< ground-track sample times
   std::vector<StripKm> track_km_;
   std::vector<LatLon> track_ll_;

@@ -117,6 +117,59 @@ const std::vector<uint8_t>& world_land_rgba(const Palette& p, int* w, int* h) {
   return img;
 }
 
+// The world map's static layer at the panel's own pixel grid: land (bilinear from the 1440 x 720
+// raster) and the coastlines as anti-aliased lines of `line_px` (coverage by distance to each
+// segment, the largest per pixel, blended once). Drawn as one image it replaces about 55 000
+// polyline vertices per frame, a third of the studio's frame time under llvmpipe (issue 6).
+std::vector<uint8_t> bake_world_base(const Palette& p, int ox, int oy, int w, int h, const Rect& r,
+                                     const std::vector<std::vector<Px>>& arcs, float line_px) {
+  int lw = 0, lh = 0;
+  const std::vector<uint8_t>& land = world_land_rgba(p, &lw, &lh);
+  std::vector<uint8_t> out(static_cast<size_t>(w) * static_cast<size_t>(h) * 4, 255);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      // Texel centre in land-raster coordinates (texel centres at +0.5), clamped at the edges.
+      const double u = (ox + i + 0.5 - r.x0) / r.w() * lw - 0.5, v = (oy + j + 0.5 - r.y0) / r.h() * lh - 0.5;
+      const int u0 = std::clamp(static_cast<int>(std::floor(u)), 0, lw - 1), v0 = std::clamp(static_cast<int>(std::floor(v)), 0, lh - 1);
+      const int u1 = std::min(u0 + 1, lw - 1), v1 = std::min(v0 + 1, lh - 1);
+      const double fu = std::clamp(u - u0, 0.0, 1.0), fv = std::clamp(v - v0, 0.0, 1.0);
+      uint8_t* o = &out[(static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i)) * 4];
+      for (int c = 0; c < 3; ++c) {
+        auto L = [&](int x, int y) { return static_cast<double>(land[(static_cast<size_t>(y) * static_cast<size_t>(lw) + static_cast<size_t>(x)) * 4 + static_cast<size_t>(c)]); };
+        const double val = (1 - fv) * ((1 - fu) * L(u0, v0) + fu * L(u1, v0)) + fv * ((1 - fu) * L(u0, v1) + fu * L(u1, v1));
+        o[c] = static_cast<uint8_t>(std::lround(val));
+      }
+    }
+  std::vector<float> cover(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+  const float half = 0.5f * line_px, reach = half + 1.0f;
+  for (const auto& arc : arcs)
+    for (size_t k = 1; k < arc.size(); ++k) {
+      const float ax = arc[k - 1].x - static_cast<float>(ox), ay = arc[k - 1].y - static_cast<float>(oy);
+      const float bx = arc[k].x - static_cast<float>(ox), by = arc[k].y - static_cast<float>(oy);
+      const float dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+      const int i0 = std::max(0, static_cast<int>(std::floor(std::min(ax, bx) - reach)));
+      const int i1 = std::min(w - 1, static_cast<int>(std::ceil(std::max(ax, bx) + reach)));
+      const int j0 = std::max(0, static_cast<int>(std::floor(std::min(ay, by) - reach)));
+      const int j1 = std::min(h - 1, static_cast<int>(std::ceil(std::max(ay, by) + reach)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const float px = static_cast<float>(i) + 0.5f, py = static_cast<float>(j) + 0.5f;
+          const float tt = len2 > 0.0f ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0f, 1.0f) : 0.0f;
+          const float ex = ax + tt * dx - px, ey = ay + tt * dy - py;
+          const float cov = std::clamp(half + 0.5f - std::sqrt(ex * ex + ey * ey), 0.0f, 1.0f) * std::min(1.0f, line_px);
+          float& c = cover[static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i)];
+          c = std::max(c, cov);
+        }
+    }
+  for (size_t q = 0; q < cover.size(); ++q) {
+    if (cover[q] <= 0.0f) continue;
+    uint8_t* o = &out[q * 4];
+    const uint32_t under = (static_cast<uint32_t>(o[0]) << 16) | (static_cast<uint32_t>(o[1]) << 8) | o[2];
+    put_rgb(o, blend_rgb(under, p.coastline, static_cast<int>(std::lround(255.0f * cover[q]))));
+  }
+  return out;
+}
+
 }  // namespace
 
 // [SECTION] weather raster ---------------------------------------------------------------------
@@ -170,9 +223,15 @@ SceneRenderer::SceneRenderer(Canvas& canvas, const Scene& scene, double t_from_s
     }
     if (px.size() >= 2) coast_world_px_.push_back(px);
   }
-  int lw = 0, lh = 0;
-  const auto& land = world_land_rgba(palette_, &lw, &lh);
-  world_land_tex_ = std::make_unique<Texture>(lw, lh, land.data(), true);
+  {
+    const Rect& r = layout_.world;
+    world_ox_ = static_cast<int>(std::floor(r.x0));
+    world_oy_ = static_cast<int>(std::floor(r.y0));
+    const int w = static_cast<int>(std::ceil(r.x1)) - world_ox_, h = static_cast<int>(std::ceil(r.y1)) - world_oy_;
+    const std::vector<uint8_t> base = bake_world_base(palette_, world_ox_, world_oy_, w, h, r, coast_world_px_, 1.0f * layout_.scale);
+    world_land_tex_ = std::make_unique<Texture>(w, h, base.data(), false);
+    coast_world_px_.clear();  // baked
+  }
   // Timeline lanes: each window in the first lane free by its start (windows are sorted by start).
   std::vector<double> lane_end;
   for (const Target& tg : inst.targets) {
@@ -274,6 +333,12 @@ void SceneRenderer::render(double t_s, const FrameView& view) const {
   ImDrawList* dl = canvas_.begin_frame();
   draw(dl, t_s, view);
   canvas_.end_frame(kPanelBackground);
+}
+
+void SceneRenderer::render_at(int x0, int y0, int target_w, int target_h, double t_s, const FrameView& view) const {
+  ImDrawList* dl = canvas_.begin_frame();
+  draw(dl, t_s, view);
+  canvas_.end_frame_at(x0, y0, target_w, target_h, kPanelBackground);
 }
 
 void SceneRenderer::draw(ImDrawList* dl, double t_s, const FrameView& view) const {
@@ -386,11 +451,16 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view)
   const StripView v = zoom_view(t_s, view);
   auto P = [&](const StripKm& k) { return iv(v.to_px(k)); };
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
-  // Ocean only where the raster does not reach (it covers the whole view during its span).
-  dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(palette_.background));
   // Land, turbulence and clouds: one texture in strip coordinates.
   const double k_cloud = inst.weather.clouds.params.cell_km * kEarthRadiusKm /
                          (kEarthRadiusKm + inst.weather.clouds.params.altitude_km);
+  // Ocean only where the raster does not reach (it covers the whole view during its span, and
+  // software GL pays for every filled pixel).
+  const bool covered = v.along_min() >= static_cast<double>(raster_ix0_) * k_cloud &&
+                       v.along_max() <= static_cast<double>(raster_ix1_ + 1) * k_cloud &&
+                       v.cross_min() >= static_cast<double>(raster_iy0_) * k_cloud &&
+                       v.cross_max() <= static_cast<double>(raster_iy1_ + 1) * k_cloud;
+  if (!covered) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(palette_.background));
   dl->AddImage(weather_tex_->id(),
                P({static_cast<double>(raster_ix1_ + 1) * k_cloud, static_cast<double>(raster_iy1_ + 1) * k_cloud}),
                P({static_cast<double>(raster_ix0_) * k_cloud, static_cast<double>(raster_iy0_) * k_cloud}));
@@ -402,9 +472,12 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view)
     pts.clear();
     for (const StripKm& k : coast_km_[i]) {
       const ImVec2 q = P(k);
-      if (pts.empty() || std::abs(q.x - pts.back().x) + std::abs(q.y - pts.back().y) > 1.0f) pts.push_back(q);
+      if (pts.empty() || std::abs(q.x - pts.back().x) + std::abs(q.y - pts.back().y) > 2.0f) pts.push_back(q);
     }
-    if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.coastline), 0, 1.0f * s);
+    // A whole-pixel width takes ImGui's textured anti-aliased line path: 2 vertices a point
+    // instead of 4, which matters for the thousands of coastline points in view.
+    if (pts.size() >= 2)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.coastline), 0, std::max(1.0f, std::round(s)));
   }
   // Field of regard.
   pts.clear();
@@ -523,7 +596,10 @@ void SceneRenderer::draw_world(ImDrawList* dl, double t_s, const FrameView& view
   const Rect& r = layout_.world;
   const WorldProjection wp{r};
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
-  dl->AddImage(world_land_tex_->id(), ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1));
+  // Land and coastlines: one image, texel for pixel (baked in the constructor).
+  dl->AddImage(world_land_tex_->id(), ImVec2(static_cast<float>(world_ox_), static_cast<float>(world_oy_)),
+               ImVec2(static_cast<float>(world_ox_ + world_land_tex_->width()),
+                      static_cast<float>(world_oy_ + world_land_tex_->height())));
   for (int lon = -180; lon <= 180; lon += 30) {
     const float x = wp.to_px({0.0, static_cast<double>(lon)}).x;
     dl->AddLine(ImVec2(x, r.y0), ImVec2(x, r.y1), rgb(palette_.graticule, 255), lon == 0 ? 1.5f * s : 1.0f * s);
@@ -533,11 +609,6 @@ void SceneRenderer::draw_world(ImDrawList* dl, double t_s, const FrameView& view
     dl->AddLine(ImVec2(r.x0, y), ImVec2(r.x1, y), rgb(palette_.graticule, 255), lat == 0 ? 1.5f * s : 1.0f * s);
   }
   std::vector<ImVec2> pts;
-  for (const auto& arc : coast_world_px_) {
-    pts.clear();
-    for (const Px& p : arc) pts.push_back(iv(p));
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.coastline), 0, 1.0f * s);
-  }
   // Ground track, flown and coming (split where it crosses the antimeridian).
   auto track = [&](bool flown) {
     pts.clear();

@@ -25,7 +25,7 @@
 #include "render/frame_writer.hpp"
 #include "render/gl/gl_api.hpp"
 #include "render/gl/gl_api_load.hpp"
-#include "render/texture_target.hpp"
+#include "render/readback.hpp"
 
 namespace {
 
@@ -272,6 +272,8 @@ int run(int argc, char** argv) {
     glViewport(0, 0, fbw, fbh);
     glClearColor(0.06f, 0.07f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
+    studio.draw_scenes(fbw, fbh);
+    glViewport(0, 0, fbw, fbh);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     const bool script_done = !script_path.empty() && runner.done();
     std::string shot = studio.take_screenshot_request();

@@ -26,7 +26,6 @@
 #include "core/schedule/schedule_json.hpp"
 #include "core/schedule/schedulers.hpp"
 #include "render/canvas.hpp"
-#include "render/texture_target.hpp"
 
 extern char** environ;
 
@@ -51,7 +50,6 @@ void Studio::rebuild_slots(int width, int height, float fb_scale) {
     opt.title = instance_->scenario.name + ", N = " + std::to_string(instance_->n_targets()) + ", seed " +
                 std::to_string(instance_->seed);
     slot->scene = std::make_unique<render::Scene>(*instance_, s, opt);
-    slot->target = std::make_unique<render::TextureTarget>(width, height);
     slot->canvas = std::make_unique<render::Canvas>(width, height);
     slot->renderer = std::make_unique<render::SceneRenderer>(*slot->canvas, *slot->scene, 0.0,
                                                              instance_->scenario.observation_period_s);
@@ -76,23 +74,26 @@ void Studio::map_area(float x, float y, float w, float h, float fb_scale) {
   const bool resizing = ImGui::IsMouseDown(0) && (pw != slot_w_ || ph != slot_h_) && !slots_.empty();
   if ((slots_dirty_ || pw != slot_w_ || ph != slot_h_ || static_cast<int>(slots_.size()) != count) && !resizing)
     rebuild_slots(pw, ph, fb_scale);
-  ImGuiContext* ui = ImGui::GetCurrentContext();
   for (size_t k = 0; k < slots_.size(); ++k) {
     SceneSlot& slot = *slots_[k];
-    slot.target->bind();
-    slot.renderer->render(t_s_, view_);  // the scene's own ImGui context, into the texture
-    render::TextureTarget::unbind();
-    ImGui::SetCurrentContext(ui);
     slot.x0 = x + static_cast<float>(k) * cell_w;
     slot.y0 = y;
+    slot.px0 = static_cast<int>(std::lround(slot.x0 * fb_scale));
+    slot.py0 = static_cast<int>(std::lround(slot.y0 * fb_scale));
+    // The scene itself is drawn by draw_scenes() under the UI; here only its place and the mouse.
     ImGui::SetCursorScreenPos(ImVec2(slot.x0, slot.y0));
-    ImGui::Image(slot.target->texture_id(),
-                 ImVec2(static_cast<float>(slot.width) / fb_scale, static_cast<float>(slot.height) / fb_scale),
-                 ImVec2(0, 1), ImVec2(1, 0));
+    ImGui::Dummy(ImVec2(static_cast<float>(slot.width) / fb_scale, static_cast<float>(slot.height) / fb_scale));
     handle_map_input(slot, fb_scale);
   }
   if (slots_.empty()) ImGui::TextDisabled("No instance: generate or load one.");
   ImGui::End();
+}
+
+void Studio::draw_scenes(int fb_width, int fb_height) const {
+  ImGuiContext* ui = ImGui::GetCurrentContext();
+  for (const auto& slot : slots_)
+    slot->renderer->render_at(slot->px0, slot->py0, fb_width, fb_height, t_s_, view_);  // its own ImGui context
+  ImGui::SetCurrentContext(ui);
 }
 
 void Studio::handle_map_input(SceneSlot& slot, float fb_scale) {

@@ -20,7 +20,6 @@
 #include "core/schedule/schedule_json.hpp"
 #include "core/schedule/schedulers.hpp"
 #include "render/canvas.hpp"
-#include "render/texture_target.hpp"
 
 namespace aeos::studio {
 
@@ -387,7 +386,7 @@ void Studio::panel_left(float width, float height) {
   ImGui::SetNextWindowSize(ImVec2(width, height));
   ImGui::Begin("AEOS Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);
   if (!status_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, status_error_ ? kErrorColour : kDimColour);
     ImGui::TextWrapped("%s", status_.c_str());
@@ -805,7 +804,7 @@ void Studio::panel_export() {
 void Studio::transport_bar(float width) {
   ImGui::Begin("##transport", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);
   if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
   ImGui::SameLine();
   if (ImGui::Button("|<")) set_time(0.0);

@@ -21,7 +21,6 @@
 
 namespace aeos::render {
 class Canvas;
-class TextureTarget;
 }  // namespace aeos::render
 
 namespace aeos::studio {
@@ -30,11 +29,11 @@ namespace aeos::studio {
 struct SceneSlot {
   std::string algo;
   std::unique_ptr<render::Scene> scene;
-  std::unique_ptr<render::TextureTarget> target;
   std::unique_ptr<render::Canvas> canvas;
   std::unique_ptr<render::SceneRenderer> renderer;
-  float x0 = 0, y0 = 0;  ///< where its image sits in the window (ImGui coordinates)
-  int width = 0, height = 0;
+  float x0 = 0, y0 = 0;      ///< where it sits in the window (ImGui coordinates)
+  int px0 = 0, py0 = 0;      ///< the same in framebuffer pixels
+  int width = 0, height = 0;  ///< framebuffer pixels
   ~SceneSlot();
 };
 
@@ -85,9 +84,13 @@ class Studio {
   void export_schedule_json(const std::string& path) const;
   void export_schedule_csv(const std::string& path) const;
 
-  /// One UI frame: advance time by dt, poll the job, draw the panels and the scene(s). Call between
-  /// ImGui::NewFrame() and ImGui::Render(), with the window's size in pixels.
+  /// One UI frame: advance time by dt, poll the job, build the panels and place the scene(s). Call
+  /// between ImGui::NewFrame() and ImGui::Render(), with the window's size in pixels.
   void frame(double dt_s, int fb_width, int fb_height, float fb_scale);
+  /// Draws the scene(s) straight into the window's framebuffer where frame() placed them: after
+  /// the window is cleared, before the UI's draw data (which has no background there) goes on top.
+  /// Restores the UI's ImGui context.
+  void draw_scenes(int fb_width, int fb_height) const;
   /// Requests a screenshot of the next finished frame (main.cpp reads the back buffer).
   void request_screenshot(const std::string& path) { screenshot_path_ = path; }
   std::string take_screenshot_request() { return std::exchange(screenshot_path_, std::string()); }

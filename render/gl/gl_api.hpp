@@ -43,7 +43,7 @@
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                                          \
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers) X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)       \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                                                \
-  X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage) X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)
+  X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)
 
 struct AeosGlApi {
 #define AEOS_GL_MEMBER(type, name) type name = nullptr;
@@ -112,7 +112,6 @@ extern AeosGlApi aeos_gl;
 #define glBindFramebuffer aeos_gl.BindFramebuffer
 #define glDeleteFramebuffers aeos_gl.DeleteFramebuffers
 #define glFramebufferRenderbuffer aeos_gl.FramebufferRenderbuffer
-#define glFramebufferTexture2D aeos_gl.FramebufferTexture2D
 #define glCheckFramebufferStatus aeos_gl.CheckFramebufferStatus
 #define glGenRenderbuffers aeos_gl.GenRenderbuffers
 #define glBindRenderbuffer aeos_gl.BindRenderbuffer
