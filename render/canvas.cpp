@@ -8,10 +8,11 @@
 #include "core/io/errors.hpp"
 #include "render/assets.hpp"
 #include "render/gl/gl_api.hpp"
+#include "render/projection.hpp"
 
 namespace aeos::render {
 
-Canvas::Canvas(int width, int height) : width_(width), height_(height), scale_(static_cast<float>(height) / 720.0f) {
+Canvas::Canvas(int width, int height) : width_(width), height_(height), scale_(frame_scale(width, height)) {
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ctx_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(ctx_);

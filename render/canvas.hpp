@@ -16,7 +16,7 @@ enum class FontSize { kSmall, kNormal, kLarge };
 
 class Canvas {
  public:
-  /// width x height in pixels; text sizes scale with the height (720 px gives 15 px text).
+  /// width x height in pixels; text sizes scale with frame_scale() (720 px high gives 15 px text).
   /// Needs a current GL 3.3 context with the function table loaded.
   Canvas(int width, int height);
   ~Canvas();
@@ -25,7 +25,7 @@ class Canvas {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  /// Pixels per "design pixel": height / 720. Line widths and margins scale with it.
+  /// Pixels per "design pixel": frame_scale(width, height). Line widths and margins scale with it.
   float scale() const { return scale_; }
   ImFont* font(FontSize s) const;
   float font_px(FontSize s) const;

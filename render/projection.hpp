@@ -61,7 +61,13 @@ struct StripView {
   double cross_max() const { return center.cross + 0.5 * rect.w() * km_per_px; }
 };
 
-/// The scene's panels for a frame of width x height pixels.
+/// Pixels per design pixel of a frame: height / 720, except that a narrow frame (width < 1.25
+/// height, such as one half of the studio's side-by-side view) is also held to width / 900, so
+/// that the text still fits across it. Canvas and SceneLayout both use it.
+float frame_scale(int width, int height);
+
+/// The scene's panels for a frame of width x height pixels. Wide frames put the world map and the
+/// legend right of the zoomed view; narrow ones put them under it.
 struct SceneLayout {
   float scale = 1.0f;  ///< height / 720
   Rect hud, zoom, world, legend, timeline;

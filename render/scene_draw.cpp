@@ -438,7 +438,11 @@ void SceneRenderer::draw_hud(ImDrawList* dl, double t_s) const {
   const float fy = r.y0 + 0.5f * (r.h() - canvas_.font_px(FontSize::kNormal));
   draw_text(dl, canvas_.font(FontSize::kNormal), canvas_.font_px(FontSize::kNormal), r.x0 + 10.0f * s, fy,
             rgb(palette_.text), buf);
-  if (!scene_.options().title.empty())
+  const float text_w = canvas_.font(FontSize::kNormal)->CalcTextSizeA(canvas_.font_px(FontSize::kNormal), 1e9f, 0.0f, buf).x;
+  const float title_w = canvas_.font(FontSize::kSmall)
+                            ->CalcTextSizeA(canvas_.font_px(FontSize::kSmall), 1e9f, 0.0f, scene_.options().title.c_str())
+                            .x;
+  if (!scene_.options().title.empty() && r.x0 + 30.0f * s + text_w + title_w < r.x1)  // only where it fits
     draw_text(dl, canvas_.font(FontSize::kSmall), canvas_.font_px(FontSize::kSmall), r.x1 - 10.0f * s,
               r.y0 + 0.5f * (r.h() - canvas_.font_px(FontSize::kSmall)), rgb(palette_.text_dim), scene_.options().title,
               Align::kRight);
@@ -663,8 +667,13 @@ void SceneRenderer::draw_legend(ImDrawList* dl) const {
   ImFont* f = canvas_.font(FontSize::kSmall);
   const float px = canvas_.font_px(FontSize::kSmall);
   const float row = px * 1.45f, sw = 0.75f * px;
-  const float col_w = 0.5f * r.w();
+  float col_w = 0.5f * r.w();
   float x = r.x0 + 6.0f * s, y = r.y0 + 4.0f * s;
+  // Two columns where the longest state name fits in one, else one column.
+  float label_w = 0.0f;
+  for (TargetState st : {TargetState::kDiscarded, TargetState::kMissed})
+    label_w = std::max(label_w, f->CalcTextSizeA(px, 1e9f, 0.0f, target_state_name(st)).x);
+  const bool one_column = 6.0f * s + 2.4f * sw + label_w > col_w;
   draw_text(dl, canvas_.font(FontSize::kNormal), canvas_.font_px(FontSize::kNormal), x, y, rgb(palette_.text), "Legend");
   y += canvas_.font_px(FontSize::kNormal) * 1.5f;
   const float y_top = y;
@@ -675,8 +684,10 @@ void SceneRenderer::draw_legend(ImDrawList* dl) const {
     draw_text(dl, f, px, x + 2.4f * sw, y + 0.5f * (row - px), rgb(palette_.text), target_state_name(st));
     y += row;
   }
-  x += col_w;
-  y = y_top;
+  if (!one_column) {
+    x += col_w;
+    y = y_top;
+  }
   auto swatch = [&](uint32_t col, const char* label) {
     dl->AddRectFilled(ImVec2(x + 0.3f * sw, y + 0.5f * row - 0.6f * sw), ImVec2(x + 1.7f * sw, y + 0.5f * row + 0.6f * sw), col);
     draw_text(dl, f, px, x + 2.4f * sw, y + 0.5f * (row - px), rgb(palette_.text), label);

@@ -104,9 +104,16 @@ void Studio::handle_map_input(SceneSlot& slot, float fb_scale) {
   const bool hovered = ImGui::IsItemHovered();
   const int hit = hovered ? r.target_at(p, t_s_, view_) : -1;
   view_.hovered_target = script_hover_ >= 0 ? script_hover_ : hit;
-  if (hit >= 0 && !scrubbing_ && !dragging_map_) {
+  // The tooltip of the target under the mouse (or the one a script hovers, shown beside it).
+  if (view_.hovered_target >= 0 && !scrubbing_ && !dragging_map_ && (hit >= 0 || (script_hover_ >= 0 && &slot == slots_.front().get()))) {
+    if (hit < 0) {
+      const render::StripView v = r.zoom_view(t_s_, view_);
+      const render::Px c = v.to_px(render::strip_km_of(instance_->weather.frame,
+                                                       instance_->targets[static_cast<size_t>(view_.hovered_target)].center));
+      ImGui::SetNextWindowPos(ImVec2(slot.x0 + c.x / fb_scale + 24.0f, slot.y0 + c.y / fb_scale + 12.0f));
+    }
     ImGui::BeginTooltip();
-    target_tooltip(hit);
+    target_tooltip(view_.hovered_target);
     ImGui::EndTooltip();
   }
   if (hovered && ImGui::IsMouseClicked(0)) {
