@@ -97,7 +97,19 @@ class ScriptRunner {
       st_.start_evaluation(a.value("case", 1), a.value("instances", 5), algos);
       waiting_job_ = true;
     } else if (s.op == "export_video") {
-      st_.start_video_export(a.get<std::string>());
+      Studio::VideoOptions o;
+      std::string path;
+      if (a.is_string()) {
+        path = a.get<std::string>();
+      } else {
+        path = a["path"].get<std::string>();
+        o.from_s = a.value("from", 0.0);
+        o.to_s = a.value("to", 0.0);
+        o.speed = a.value("speed", 50.0);
+        o.width = a.value("width", 1280);
+        o.height = a.value("height", 720);
+      }
+      st_.start_video_export(path, o);
       waiting_job_ = true;
     } else if (s.op == "show") {
       st_.show(a["a"].get<std::string>(), a.value("b", std::string()), a.value("side_by_side", false));

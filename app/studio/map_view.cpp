@@ -206,7 +206,11 @@ double progress_in_log(const std::string& log) {
 
 }  // namespace
 
-void Studio::start_video_export(const std::string& mp4_path) {
+void Studio::start_video_export(const std::string& mp4_path, const VideoOptions& o) {
+  if (!(o.speed > 0.0 && o.speed <= 10000.0)) throw InputError("video speed must be in (0, 10000] simulated s per s");
+  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320 || o.width % 2 || o.height % 2)
+    throw InputError("video size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                     " must be even and within 16x16 .. 7680x4320");
   const auto it = schedules_.find(show_a_);
   if (it == schedules_.end()) throw InputError("no schedule shown: run a scheduler first");
   if (job_running()) throw InputError("a job is running; wait for it or cancel it first");
@@ -221,8 +225,12 @@ void Studio::start_video_export(const std::string& mp4_path) {
                     log = (tmp / "render.log").string(), frames = (tmp / "frames").string();
   write_file_atomic(inst, instance_to_text(*instance_));
   write_file_atomic(sched, schedule_to_json(*instance_, it->second, compute_metrics(it->second)).dump(2) + "\n");
-  const std::vector<std::string> args{aeos, "render", inst, "--schedule", sched, "--mp4", mp4_path,
-                                      "--size", "1280x720", "--speed", "50"};
+  std::vector<std::string> args{aeos,     "render", inst, "--schedule", sched, "--mp4", mp4_path, "--size",
+                                std::to_string(o.width) + "x" + std::to_string(o.height), "--speed",
+                                std::to_string(o.speed)};
+  if (o.to_s > o.from_s) {
+    args.insert(args.end(), {"--from", std::to_string(o.from_s), "--to", std::to_string(o.to_s)});
+  }
   job_kind_ = "video";
   job_ = std::make_unique<Job>("video", [args, log, tmp, mp4_path](Job::Control& c) {
     c.set_status("rendering " + mp4_path);

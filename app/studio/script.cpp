@@ -17,8 +17,13 @@ void expect(bool ok, const std::string& where, const std::string& what) {
 void check_arg(const ScriptStep& s) {
   const Json& a = s.arg;
   const std::string w = s.where + " '" + s.op + "'";
-  if (s.op == "load" || s.op == "run" || s.op == "panel" || s.op == "screenshot" || s.op == "export_json" || s.op == "export_csv" || s.op == "save_instance" ||
-      s.op == "export_video") {
+  if (s.op == "export_video" && a.is_object()) {
+    expect(a.contains("path") && a["path"].is_string(), w, "expects a path or {\"path\": P[, \"from\", \"to\", \"speed\", \"width\", \"height\"]}");
+    for (const auto& [k, v] : a.items())
+      expect(k == "path" || ((k == "from" || k == "to" || k == "speed" || k == "width" || k == "height") && v.is_number()), w,
+             "key '" + k + "' is not one of path, from, to, speed, width, height (numbers)");
+  } else if (s.op == "load" || s.op == "run" || s.op == "panel" || s.op == "screenshot" || s.op == "export_json" ||
+             s.op == "export_csv" || s.op == "save_instance" || s.op == "export_video") {
     expect(a.is_string() && !a.get<std::string>().empty(), w, "expects a non-empty string");
   } else if (s.op == "time" || s.op == "zoom") {
     expect(a.is_number() && std::isfinite(a.get<double>()), w, "expects a finite number");

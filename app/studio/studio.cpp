@@ -796,8 +796,23 @@ void Studio::panel_export() {
   if (ImGui::Button("Screenshot PNG")) request_screenshot(export_png_);
   path_row("##mp4", export_mp4_);
   ImGui::BeginDisabled(job_running());
-  if (ImGui::Button("Video MP4")) guarded(*this, [&] { start_video_export(export_mp4_); });
+  if (ImGui::Button("Video MP4")) guarded(*this, [&] { start_video_export(export_mp4_, video_); });
   ImGui::EndDisabled();
+  ImGui::SetNextItemWidth(160.0f * ui_scale_);
+  ImGui::InputDouble("from (s)##vf", &video_.from_s, 0, 0, "%.1f");
+  ImGui::SetNextItemWidth(160.0f * ui_scale_);
+  ImGui::InputDouble("to (s, 0 = end)##vt", &video_.to_s, 0, 0, "%.1f");
+  ImGui::SetNextItemWidth(160.0f * ui_scale_);
+  ImGui::InputDouble("speed (sim s per s)##vs", &video_.speed, 0, 0, "%.0f");
+  static const char* kSizes[] = {"960x540", "1280x720", "1920x1080"};
+  int size_k = video_.height == 540 ? 0 : video_.height == 1080 ? 2 : 1;
+  ImGui::SetNextItemWidth(160.0f * ui_scale_);
+  if (ImGui::Combo("size##vz", &size_k, kSizes, 3)) {
+    const int hs[] = {540, 720, 1080};
+    video_.height = hs[size_k];
+    video_.width = video_.height * 16 / 9;
+  }
+  ImGui::TextDisabled("The video is rendered headless by aeos render; needs ffmpeg.");
   ImGui::PopID();
 }
 

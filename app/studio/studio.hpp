@@ -61,7 +61,14 @@ class Studio {
   void start_scheduler(const std::string& algo);
   /// Starts an evaluation of the paper's case on `instances` instances of the current N.
   void start_evaluation(int case_id, int instances, const std::vector<std::string>& algos);
-  void start_video_export(const std::string& mp4_path);
+  /// Video of the shown schedule over [from, to] (to <= from: the whole pass), rendered by the
+  /// headless `aeos render` beside this executable.
+  struct VideoOptions {
+    double from_s = 0.0, to_s = 0.0;
+    double speed = 50.0;  ///< simulated seconds per video second
+    int width = 1280, height = 720;
+  };
+  void start_video_export(const std::string& mp4_path, const VideoOptions& o);
   bool job_running() const { return job_ && !job_->finished(); }
   /// Waits for the job to finish (scripts); takes its result.
   void wait_for_job();
@@ -170,6 +177,7 @@ class Studio {
   std::string export_json_ = "schedule.json", export_csv_ = "schedule.csv", export_png_ = "studio.png",
               export_mp4_ = "schedule.mp4";
   std::string screenshot_path_;
+  VideoOptions video_;
 
   std::string status_;
   bool status_error_ = false;

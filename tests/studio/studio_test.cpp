@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/scenario/scenario_json.hpp"
+#include "core/schedule/schedulers.hpp"
 #include "render/frame_writer.hpp"
 
 namespace {
@@ -160,6 +162,37 @@ TEST(Studio, SettingsRememberTheWindowSizeAndTheLastFile) {
   const aeos::render::Image img = aeos::render::read_png(png.string());
   EXPECT_EQ(img.width, 1024);
   EXPECT_EQ(img.height, 700);
+}
+
+TEST(Studio, VideoExportOfASegmentWritesAnMp4AndNoLeftovers) {
+  const fs::path dir = fresh_dir("video");
+  const fs::path mp4 = dir / "v.mp4";
+  std::ofstream(dir / "s.json") << R"({"format": "aeos-studio-script/1", "steps": [{"generate": {"n": 40, "seed": 2}},
+    {"run": "greedy"}, {"export_video": {"path": ")" << mp4.string()
+                                << R"(", "from": 100, "to": 160, "speed": 30, "width": 320, "height": 180}}]})";
+  const Shell r = sh(studio("--script " + (dir / "s.json").string() + " --exit --size 800x600"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string bytes = read(mp4);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(4, 4), "ftyp");  // an ISO media file
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(e.path().filename().string().find("aeos-studio-") == 0 &&
+                  e.path().filename().string().find("-video") != std::string::npos &&
+                  e.path().filename().string().find("test") == std::string::npos,
+              false)
+        << "left " << e.path();
+}
+
+// The studio's cancel button sets SchedulerOptions::cancel; exact must stop and return nothing.
+TEST(Studio, ExactStopsWhenItsCancelFlagIsSet) {
+  const aeos::Instance inst = aeos::generate_instance(aeos::default_scenario(), 100, 3);
+  const aeos::SchedulingGraph g(inst);
+  std::atomic<bool> cancel{true};
+  aeos::SchedulerOptions opt;
+  opt.cancel = &cancel;
+  EXPECT_THROW(aeos::schedule_exact(g, opt), aeos::Cancelled);
+  cancel = false;
+  EXPECT_TRUE(aeos::schedule_exact(g, opt).report.proven_optimal);
 }
 
 }  // namespace
