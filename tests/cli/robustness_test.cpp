@@ -247,3 +247,31 @@ TEST_F(Robustness, SameCommandAndSeedGiveIdenticalFilesAcrossRunsAndThreadCounts
 }
 
 }  // namespace
+
+namespace {
+
+// Crash-safe training: `aeos train` killed with SIGKILL right after its first checkpoint, then run
+// again with --resume, ends with the same loss log (wall_s aside) and a model that schedules an
+// instance exactly as the model of an uninterrupted run does.
+TEST_F(Robustness, TrainKilledWithSigkillResumesToTheSameModel) {
+  const std::string args = "train --n 8 --episodes 300 --checkpoint-every 10 --batch 16 ";
+  ASSERT_EQ(run(args + "-o " + p("whole.pt")).code, 0);
+  const std::string cut = p("cut.pt");
+  const std::string cmd = std::string(AEOS_BINARY) + " " + args + "-o " + cut +
+                          " >/dev/null 2>&1 & pid=$!; for i in $(seq 1 3000); do [ -f " + cut +
+                          ".ckpt ] && break; sleep 0.01; done; kill -9 $pid; wait $pid";
+  ASSERT_NE(std::system(cmd.c_str()), -1);
+  ASSERT_TRUE(fs::exists(cut + ".ckpt")) << "killed before the first checkpoint";
+  ASSERT_FALSE(fs::exists(cut)) << "the run finished before it was killed";
+  const RunResult resumed = run(args + "-o " + cut + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("resumed at episode"), std::string::npos) << resumed.out;
+  EXPECT_EQ(csv_without_time(slurp(cut + ".loss.csv")), csv_without_time(slurp(p("whole.pt.loss.csv"))));
+  ASSERT_EQ(run("generate --n 30 --seed 5 -o " + p("i.json")).code, 0);
+  for (const char* m : {"whole", "cut"})
+    ASSERT_EQ(run("schedule " + p("i.json") + " --algo dqn --model " + p(std::string(m) + ".pt") + " -o " +
+                  p(std::string(m) + ".json")).code, 0);
+  EXPECT_EQ(without_wall_time(slurp(p("cut.json"))), without_wall_time(slurp(p("whole.json"))));
+}
+
+}  // namespace
