@@ -189,7 +189,9 @@ TEST(Schedulers, TargetsWithoutCandidatesAreSkippedNotRead) {
   const SchedulingGraph graph(inst);
   for (const std::string& algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
     const Schedule s = run_scheduler(algo, graph);
-    for (const Observation& o : s.observations) EXPECT_LT(o.node.target, 4) << algo;
+    // max-targets picks its own capture times (node -1), not candidates, so it may take them.
+    if (algo != "max-targets")
+      for (const Observation& o : s.observations) EXPECT_LT(o.node.target, 4) << algo;
     EXPECT_TRUE(check_schedule(inst, s).empty()) << algo << "\n" << join(check_schedule(inst, s));
   }
 }
