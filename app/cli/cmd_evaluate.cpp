@@ -84,8 +84,14 @@ TaskKey key_of(const EvalTask& t) { return {t.case_id, t.n, t.index}; }
 // Rows of the tasks whose every algorithm is present; the others are dropped (run again).
 std::vector<EvalRow> complete_rows(const std::vector<EvalRow>& rows, const EvalConfig& c,
                                    std::set<TaskKey>* done) {
+  // Only this configuration's tasks and algorithms count: a row of any other (a hand-edited or
+  // copied journal) is dropped like an unfinished one, so it can neither fill a gap nor be summarised.
+  std::set<TaskKey> valid;
+  for (const EvalTask& t : evaluation_tasks(c)) valid.insert(key_of(t));
   std::map<TaskKey, std::vector<const EvalRow*>> by_task;
-  for (const EvalRow& r : rows) by_task[key_of(r.task)].push_back(&r);
+  for (const EvalRow& r : rows)
+    if (valid.count(key_of(r.task)) && std::find(c.algos.begin(), c.algos.end(), r.algo) != c.algos.end())
+      by_task[key_of(r.task)].push_back(&r);
   std::vector<EvalRow> out;
   for (const auto& [key, rs] : by_task) {
     std::set<std::string> algos;

@@ -275,3 +275,32 @@ TEST_F(Robustness, TrainKilledWithSigkillResumesToTheSameModel) {
 }
 
 }  // namespace
+
+namespace {
+
+// Regression: `aeos evaluate --merge` (and a resume) counted every complete task of the journal,
+// including tasks of another configuration, so a shard file replaced by another evaluation's rows
+// could hide a missing instance and be summarised.
+TEST_F(Robustness, MergeCountsOnlyTheTasksOfItsConfiguration) {
+  const std::string args = "evaluate --sizes 10 --instances 2 --algos greedy,exact ";
+  ASSERT_EQ(run(args + "--cases 1 --shard 1/2 -o " + p("many")).code, 0);
+  ASSERT_EQ(run(args + "--cases 1 --shard 2/2 -o " + p("many")).code, 0);
+  ASSERT_EQ(run(args + "--cases 4 -o " + p("other")).code, 0);
+  // Shard 2's file now holds one complete task of the case-4 evaluation instead of its own.
+  std::istringstream in(slurp(dir / "other" / "results.csv"));
+  std::string header, first, line, text;
+  std::getline(in, header);
+  text = header + "\n";
+  while (std::getline(in, line)) {
+    const std::string task = line.substr(0, line.find(',', line.find(',', line.find(',') + 1) + 1));
+    if (first.empty()) first = task;
+    if (task == first) text += line + "\n";
+  }
+  std::ofstream(dir / "many" / "results-2-of-2.csv") << text;
+  const RunResult m = run("evaluate --merge -o " + p("many"));
+  EXPECT_EQ(m.code, 2) << m.out;
+  EXPECT_NE(m.out.find("1 of 2 instances are missing from the shards"), std::string::npos) << m.out;
+  EXPECT_FALSE(fs::exists(dir / "many" / "summary.md"));
+}
+
+}  // namespace
