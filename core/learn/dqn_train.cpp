@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <sstream>
 
 #include "core/io/errors.hpp"
@@ -179,7 +180,10 @@ struct Trainer {
                        [&](size_t a, size_t z) { return v[a].available.size() < v[z].available.size(); });
       return idx;
     };
-    {
+    // Targets r + gamma max_a' Q(s', a') need no gradient and read the same weights as the online
+    // forward below, so with two threads they run beside it (each op stays single-threaded; the
+    // arithmetic and its order are the same, so results are identical to the serial run).
+    auto compute_targets = [&] {
       torch::NoGradGuard no_grad;
       std::vector<size_t> idx;
       for (size_t k = 0; k < b; ++k)
@@ -195,12 +199,14 @@ struct Trainer {
         const float* q = qmax.data_ptr<float>();
         for (size_t i = lo; i < hi; ++i) target[idx[i]] += static_cast<float>(c.gamma) * q[i - lo];
       }
-    }
+    };
+    std::future<void> targets_done;
+    if (c.threads >= 2) targets_done = std::async(std::launch::async, compute_targets);
+    else compute_targets();
     std::vector<size_t> all(b);
     for (size_t k = 0; k < b; ++k) all[k] = k;
     const std::vector<size_t> order = by_size(s, all);
     std::vector<torch::Tensor> q_parts;
-    std::vector<float> target_ordered;
     for (size_t lo = 0; lo < b; lo += kChunk) {
       const size_t hi = std::min(b, lo + kChunk);
       std::vector<const StateView*> part;
@@ -208,12 +214,14 @@ struct Trainer {
       for (size_t i = lo; i < hi; ++i) {
         part.push_back(&s[order[i]]);
         part_pos.push_back(pos[order[i]]);
-        target_ordered.push_back(target[order[i]]);
       }
       const Batch sb = learn::make_batch(part, features);
       const torch::Tensor q = net->forward(sb.x, sb.bias);
       q_parts.push_back(q.gather(1, torch::tensor(part_pos, torch::kInt64).unsqueeze(1)).squeeze(1));
     }
+    if (targets_done.valid()) targets_done.get();
+    std::vector<float> target_ordered;
+    for (size_t i = 0; i < b; ++i) target_ordered.push_back(target[order[i]]);
     const torch::Tensor q_sa = torch::cat(q_parts);
     const torch::Tensor tgt = torch::from_blob(target_ordered.data(), {static_cast<int64_t>(b)}, torch::kFloat32);
     const torch::Tensor loss = torch::mse_loss(q_sa, tgt);
@@ -319,6 +327,9 @@ struct Trainer {
       throw InputError(path + ": not a training checkpoint (no aeos_train_state record)");
     const Json state = parse_json_text(sv.toStringRef(), path);
     Json want = config_json(), have = state.at("config");
+    // The thread count changes only the speed, never a number, so a run may resume with another.
+    want.erase("threads");
+    have.erase("threads");
     if (want != have)
       throw InputError(path + ": the checkpoint was made with other settings (" + have.dump() +
                        "); use the same options to resume, or another -o");
@@ -379,7 +390,9 @@ std::string loss_csv(const std::vector<EpisodeLog>& log) {
 
 TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const EpisodeLog&)>& on_episode) {
   if (auto e = find_error_in_train_config(c)) throw InputError(*e);
-  learn::set_compute_threads(c.threads);
+  // Two or more threads overlap the target forward with the online one (update()); every op runs
+  // on one thread either way, which measured fastest for these small matrices.
+  learn::set_compute_threads(1);
   keep_tensor_buffers_on_heap();
   Trainer tr(c);
   const std::string ckpt = c.output + ".ckpt";
@@ -405,7 +418,7 @@ TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const Epis
   sum.total_wall_s = tr.previous_wall_s + sum.wall_s;
   sum.transitions = tr.transitions;
   sum.transitions_per_s = sum.wall_s > 0 ? static_cast<double>(tr.transitions - transitions0) / sum.wall_s : 0.0;
-  sum.threads = torch::get_num_threads();
+  sum.threads = c.threads;
   double tail = 0.0;
   int tail_n = 0;
   for (size_t k = tr.log.size() > 100 ? tr.log.size() - 100 : 0; k < tr.log.size(); ++k)

@@ -207,6 +207,30 @@ TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterrup
   }
 }
 
+TEST_F(ModelFiles, TwoThreadsTrainToExactlyTheSameNumbersAsOne) {
+  TrainConfig c;
+  c.n = 8;
+  c.episodes = 30;
+  c.seed = 5;
+  c.learning_rate = 1e-3;
+  c.epsilon_decay = 0.95;
+  c.batch_size = 16;
+  c.replay_capacity = 300;
+  c.output = (dir / "one.pt").string();
+  train_dqn(c, nullptr);
+  TrainConfig two = c;
+  two.threads = 2;
+  two.output = (dir / "two.pt").string();
+  EXPECT_EQ(train_dqn(two, nullptr).threads, 2);
+  auto log_without_time = [](const std::string& csv) {
+    std::ifstream in(csv);
+    std::string line, out;
+    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(log_without_time(two.output + ".loss.csv"), log_without_time(c.output + ".loss.csv"));
+}
+
 TEST_F(ModelFiles, ShortTrainingBeatsTheUntrainedNetwork) {
   // Tiny family: 8 targets, case 1. Same init seed; one model barely trained, one 250 episodes.
   const auto before = DqnPolicy::load(trained(8, 1, 2e-3, 11, "before.pt"));
