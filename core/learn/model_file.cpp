@@ -95,8 +95,11 @@ LoadedModel load_model(const std::string& path) {
     problem = std::string(e.what_without_backtrace()).substr(0, 160);
   }
   if (problem.empty()) {
+    // Keep the dictionary alive: find() points into it (a temporary here was a use-after-free
+    // that AddressSanitizer found on every model load).
+    const auto params = m.net->named_parameters();
     for (const auto& [name, shape] : shapes) {
-      const auto* p = m.net->named_parameters().find(name);
+      const auto* p = params.find(name);
       if (!p || p->sizes().vec() != shape) {
         problem = "parameter '" + name + "' has shape " + (p ? c10::str(p->sizes()) : std::string("none"));
         break;
