@@ -60,7 +60,10 @@ class ScriptRunner {
   /// Called once per frame before the UI is built. Throws InputError/OutputError on a failed step.
   void before_frame() {
     if (waiting_job_) {
-      if (st_.job_running()) return;
+      if (st_.job_running()) {
+        if (st_.status_is_error()) throw InputError(current_ + ": " + st_.status_line());
+        return;
+      }
       waiting_job_ = false;
       st_.wait_for_job();  // takes the result
       if (st_.status_is_error()) throw InputError(current_ + ": " + st_.status_line());
@@ -90,6 +93,9 @@ class ScriptRunner {
       st_.generate();
     } else if (s.op == "run") {
       st_.start_scheduler(a.get<std::string>());
+      waiting_job_ = true;
+    } else if (s.op == "run_all") {
+      if (a.get<bool>()) st_.run_all();
       waiting_job_ = true;
     } else if (s.op == "evaluate") {
       std::vector<std::string> algos;

@@ -213,7 +213,7 @@ void Studio::start_video_export(const std::string& mp4_path, const VideoOptions&
                      " must be even and within 16x16 .. 7680x4320");
   const auto it = schedules_.find(show_a_);
   if (it == schedules_.end()) throw InputError("no schedule shown: run a scheduler first");
-  if (job_running()) throw InputError("a job is running; wait for it or cancel it first");
+  if (job_) throw InputError("a job is running; wait for it or cancel it first");
   const std::string aeos = self_dir() + "/aeos";
   if (access(aeos.c_str(), X_OK) != 0)
     throw InputError(aeos + ": the headless aeos tool is not beside the studio (build the target aeos)");

@@ -29,7 +29,7 @@ void check_arg(const ScriptStep& s) {
     expect(a.is_number() && std::isfinite(a.get<double>()), w, "expects a finite number");
   } else if (s.op == "select" || s.op == "hover" || s.op == "frames") {
     expect(a.is_number_integer(), w, "expects an integer");
-  } else if (s.op == "follow") {
+  } else if (s.op == "follow" || s.op == "run_all") {
     expect(a.is_boolean(), w, "expects true or false");
   } else if (s.op == "timeline" || s.op == "mouse") {
     expect(a.is_array() && a.size() == 2 && a[0].is_number() && a[1].is_number(), w, "expects [number, number]");
@@ -48,7 +48,7 @@ void check_arg(const ScriptStep& s) {
            "expects {\"case\": K, \"instances\": M, \"algos\": [...]}");
   } else {
     throw InputError(s.where + ": unknown step '" + s.op +
-                     "' (known: load panel generate run show time select hover zoom follow timeline mouse play frames "
+                     "' (known: load panel generate run run_all show time select hover zoom follow timeline mouse play frames "
                      "measure evaluate export_json export_csv export_video save_instance screenshot)");
   }
 }

@@ -3,7 +3,7 @@
 // panels. Used by the CTest check under Xvfb and to take the screenshots in docs/.
 //
 //   {"format": "aeos-studio-script/1", "steps": [
-//     {"load": "scenarios/case1.json"}, {"panel": "run"}, {"generate": {"n": 100, "seed": 1}}, {"run": "greedy"},
+//     {"load": "scenarios/case1.json"}, {"panel": "run"}, {"generate": {"n": 100, "seed": 1}}, {"run": "greedy"}, {"run_all": true},
 //     {"show": {"a": "greedy", "b": "exact", "side_by_side": true}}, {"time": 800}, {"select": 12},
 //     {"hover": 12}, {"zoom": 2}, {"follow": false}, {"timeline": [600, 1000]}, {"mouse": [900, 400]},
 //     {"play": {"speed": 50, "frames": 60}}, {"frames": 3}, {"measure": {"frames": 300, "speed": 40}},

@@ -114,6 +114,7 @@ void Studio::set_status(std::string s, bool error) {
 // [SECTION] actions ---------------------------------------------------------------------------
 
 void Studio::load_file(const std::string& path) {
+  if (job_) throw InputError("a job is running; wait for it or cancel it before opening " + path);
   const std::string format = format_of_file(path);
   if (format == kScenarioFormat) {
     edit_ = load_scenario_file(path);
@@ -147,7 +148,7 @@ void Studio::save_instance(const std::string& path) const {
 }
 
 void Studio::generate() {
-  if (job_running()) throw InputError("a job is running; wait for it or cancel it first");
+  if (job_) throw InputError("a job is running; wait for it or cancel it first");
   if (!field_errors_.empty()) throw InputError("a scenario field is invalid: " + field_errors_.begin()->second);
   if (n_edit_ < 1 || n_edit_ > kStudioMaxTargets)
     throw InputError("N = " + std::to_string(n_edit_) + " is outside [1, " + std::to_string(kStudioMaxTargets) + "]");
@@ -175,7 +176,7 @@ void Studio::set_instance(std::unique_ptr<Instance> inst, std::string source) {
 
 void Studio::start_scheduler(const std::string& algo) {
   if (!instance_) throw InputError("no instance: generate or load one first");
-  if (job_running()) throw InputError("a job is running; wait for it or cancel it first");
+  if (job_) throw InputError("a job is running; wait for it or cancel it first");
   const auto names = scheduler_names();
   if (std::find(names.begin(), names.end(), algo) == names.end()) run_scheduler(algo, *graph_);  // throws the list
   auto out = std::make_shared<Schedule>();
@@ -198,9 +199,16 @@ void Studio::start_scheduler(const std::string& algo) {
   });
 }
 
+void Studio::run_all() {
+  // One after another in the background: each finished job starts the next (take_job_result).
+  const auto names = scheduler_names();
+  start_scheduler(names.front());
+  run_queue_.assign(names.begin() + 1, names.end());
+}
+
 void Studio::start_evaluation(int case_id, int instances, const std::vector<std::string>& algos) {
   if (!instance_) throw InputError("no instance: its N sets the evaluation's size");
-  if (job_running()) throw InputError("a job is running; wait for it or cancel it first");
+  if (job_) throw InputError("a job is running; wait for it or cancel it first");
   EvalConfig c;
   c.cases = {case_id};
   c.sizes = {instance_->n_targets()};
@@ -255,9 +263,21 @@ void Studio::take_job_result() {
     }
     set_status(job_->message());
   }
+  const bool failed = !job_->error().empty() || job_->cancelled();
   job_.reset();
   job_schedule_.reset();
   job_eval_.reset();
+  if (failed) run_queue_.clear();
+  if (!run_queue_.empty()) {
+    const std::string next = run_queue_.front();
+    run_queue_.erase(run_queue_.begin());
+    try {
+      start_scheduler(next);
+    } catch (const std::exception& e) {
+      run_queue_.clear();
+      set_status(e.what(), true);
+    }
+  }
 }
 
 const Schedule* Studio::schedule_a() const {
@@ -579,12 +599,7 @@ void Studio::panel_schedulers() {
     if (ImGui::Button(("Run " + a).c_str())) guarded(*this, [&] { start_scheduler(a); });
   }
   ImGui::SameLine();
-  if (ImGui::Button("Run all")) guarded(*this, [&] {
-      for (const std::string& a : scheduler_names()) {
-        start_scheduler(a);
-        wait_for_job();
-      }
-    });
+  if (ImGui::Button("Run all")) guarded(*this, [&] { run_all(); });
   ImGui::EndDisabled();
   if (!schedules_.empty() &&
       ImGui::BeginTable("results", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {

@@ -59,6 +59,8 @@ class Studio {
   void generate();
   /// Starts a scheduler in the background (one job at a time).
   void start_scheduler(const std::string& algo);
+  /// Runs every scheduler, one after another in the background.
+  void run_all();
   /// Starts an evaluation of the paper's case on `instances` instances of the current N.
   void start_evaluation(int case_id, int instances, const std::vector<std::string>& algos);
   /// Video of the shown schedule over [from, to] (to <= from: the whole pass), rendered by the
@@ -69,7 +71,8 @@ class Studio {
     int width = 1280, height = 720;
   };
   void start_video_export(const std::string& mp4_path, const VideoOptions& o);
-  bool job_running() const { return job_ && !job_->finished(); }
+  /// A job is running or waiting to be taken (its result is not in yet), or "Run all" has more.
+  bool job_running() const { return job_ != nullptr || !run_queue_.empty(); }
   /// Waits for the job to finish (scripts); takes its result.
   void wait_for_job();
   void cancel_job();
@@ -158,6 +161,7 @@ class Studio {
   double exact_time_limit_s_ = 60.0;
   std::vector<std::string> models_;  ///< model files found in assets/models
   std::unique_ptr<Job> job_;
+  std::vector<std::string> run_queue_;  ///< schedulers still to run after the current job ("Run all")
   std::string job_kind_;  ///< "schedule:<algo>", "evaluate", "video"
   std::shared_ptr<Schedule> job_schedule_;
   std::shared_ptr<EvalResult> job_eval_;
