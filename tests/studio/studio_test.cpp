@@ -23,7 +23,7 @@ struct Shell {
   std::string out;
 };
 
-Shell sh(const std::string& cmd) {
+Shell sh_once(const std::string& cmd) {
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");
   std::string out;
   char buf[4096];
@@ -31,6 +31,14 @@ Shell sh(const std::string& cmd) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// xvfb-run -a can lose the race for a display number to another X server starting at the same
+// moment ("xvfb-run: error: Xvfb failed to start"); that is the harness, not the studio: retry.
+Shell sh(const std::string& cmd) {
+  Shell r = sh_once(cmd);
+  for (int k = 0; k < 2 && r.out.find("xvfb-run: error") != std::string::npos; ++k) r = sh_once(cmd);
+  return r;
 }
 
 std::string studio(const std::string& args, bool with_x = true) {
