@@ -718,7 +718,8 @@ void SceneRenderer::draw_timeline(ImDrawList* dl, double t_s, const FrameView& v
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   ImFont* f = canvas_.font(FontSize::kSmall);
   const float px = canvas_.font_px(FontSize::kSmall);
-  const auto [t_a, t_z] = timeline_span(t_s, view);
+  const std::pair<double, double> span = timeline_span(t_s, view);
+  const double t_a = span.first, t_z = span.second;  // named, not bound: clang 14 cannot capture bindings
   const TimelineBox box = timeline_box();
   const float left = box.left, right = box.right, top = box.top, bottom = box.bottom;
   auto X = [&](double t) { return left + static_cast<float>((t - t_a) / (t_z - t_a)) * (right - left); };
