@@ -164,6 +164,14 @@ TEST_F(ModelFiles, BadModelFilesAreRefusedWithTheirReason) {
             (dir / "features.pt").string() + " (aeos_meta): key 'features': 5 node features, but preset 'paper' uses 3");
 }
 
+// A training log without its last column (the wall time).
+std::string log_without_time(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterruptedOneEnds) {
   TrainConfig c;
   c.n = 8;
@@ -192,12 +200,6 @@ TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterrup
   EXPECT_EQ(resumed.episodes, 40);
 
   // Same log (but for wall times) and the same greedy schedules.
-  auto log_without_time = [](const std::string& csv) {
-    std::ifstream in(csv);
-    std::string line, out;
-    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
   EXPECT_EQ(log_without_time(cut.output + ".loss.csv"), log_without_time(c.output + ".loss.csv"));
   const auto a = DqnPolicy::load(c.output), b = DqnPolicy::load(cut.output);
   for (uint64_t seed = 0; seed < 10; ++seed) {
@@ -222,12 +224,6 @@ TEST_F(ModelFiles, TwoThreadsTrainToExactlyTheSameNumbersAsOne) {
   two.threads = 2;
   two.output = (dir / "two.pt").string();
   EXPECT_EQ(train_dqn(two, nullptr).threads, 2);
-  auto log_without_time = [](const std::string& csv) {
-    std::ifstream in(csv);
-    std::string line, out;
-    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
   EXPECT_EQ(log_without_time(two.output + ".loss.csv"), log_without_time(c.output + ".loss.csv"));
 }
 

@@ -13,31 +13,19 @@
 #include "core/scenario/scenario_json.hpp"
 #include "core/schedule/schedulers.hpp"
 #include "render/frame_writer.hpp"
+#include "tests/support/run_aeos.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Shell {
-  int code;
-  std::string out;
-};
-
-Shell sh_once(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Shell = aeos::testing::RunResult;
 
 // xvfb-run -a can lose the race for a display number to another X server starting at the same
 // moment ("xvfb-run: error: Xvfb failed to start"); that is the harness, not the studio: retry.
 Shell sh(const std::string& cmd) {
-  Shell r = sh_once(cmd);
-  for (int k = 0; k < 2 && r.out.find("xvfb-run: error") != std::string::npos; ++k) r = sh_once(cmd);
+  Shell r = aeos::testing::run_shell(cmd);
+  for (int k = 0; k < 2 && r.out.find("xvfb-run: error") != std::string::npos; ++k) r = aeos::testing::run_shell(cmd);
   return r;
 }
 
