@@ -285,7 +285,7 @@ int run(int argc, char** argv) {
     glfwGetFramebufferSize(window, &fbw, &fbh);
     glfwGetWindowSize(window, &ww, &wh);
     const float fb_scale = ww > 0 ? static_cast<float>(fbw) / static_cast<float>(ww) : 1.0f;
-    studio.frame(dt, fbw, fbh, fb_scale);
+    studio.frame(dt, fb_scale);
     ImGui::Render();
     glViewport(0, 0, fbw, fbh);
     glClearColor(0.06f, 0.07f, 0.09f, 1.0f);

@@ -31,8 +31,7 @@ extern char** environ;
 
 namespace aeos::studio {
 
-void Studio::rebuild_slots(int width, int height, float fb_scale) {
-  (void)fb_scale;
+void Studio::rebuild_slots(int width, int height) {
   slots_.clear();
   slot_w_ = width;
   slot_h_ = height;
@@ -73,7 +72,7 @@ void Studio::map_area(float x, float y, float w, float h, float fb_scale) {
   const int pw = std::max(64, static_cast<int>(cell_w * fb_scale) & ~1), ph = std::max(64, static_cast<int>(h * fb_scale) & ~1);
   const bool resizing = ImGui::IsMouseDown(0) && (pw != slot_w_ || ph != slot_h_) && !slots_.empty();
   if ((slots_dirty_ || pw != slot_w_ || ph != slot_h_ || static_cast<int>(slots_.size()) != count) && !resizing)
-    rebuild_slots(pw, ph, fb_scale);
+    rebuild_slots(pw, ph);
   for (size_t k = 0; k < slots_.size(); ++k) {
     SceneSlot& slot = *slots_[k];
     slot.x0 = x + static_cast<float>(k) * cell_w;

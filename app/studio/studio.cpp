@@ -362,7 +362,7 @@ void Studio::export_schedule_csv(const std::string& path) const {
 
 // [SECTION] frame -----------------------------------------------------------------------------
 
-void Studio::frame(double dt_s, int fb_width, int fb_height, float fb_scale) {
+void Studio::frame(double dt_s, float fb_scale) {
   take_job_result();
   if (playing_ && instance_) {
     set_time(t_s_ + dt_s * speed_);
@@ -378,8 +378,6 @@ void Studio::frame(double dt_s, int fb_width, int fb_height, float fb_scale) {
   ImGui::SetNextWindowPos(ImVec2(left_w, h - bar_h));
   ImGui::SetNextWindowSize(ImVec2(w - left_w, bar_h));
   transport_bar(w - left_w);
-  (void)fb_width;
-  (void)fb_height;
 }
 
 // [SECTION] panels ----------------------------------------------------------------------------
@@ -487,14 +485,13 @@ void Studio::panel_scenario() {
     if (name[0] == '\0') field_errors_["name"] = "key 'name': must not be empty";
     else edit_.name = name, field_errors_.erase("name");
   }
-  const char* group = "";
+  std::string group;  // the key prefix of the fields above, headed once
   for (const Field& f : kFields) {
     const std::string key = f.key;
     const std::string g = key.find('.') == std::string::npos ? "" : key.substr(0, key.find('.'));
     if (g != group) {
       ImGui::TextDisabled("%s", g.empty() ? "pass" : g.c_str());
-      group = g == "orbit" ? "orbit" : g == "targets" ? "targets" : g == "agility" ? "agility" : g == "imaging" ? "imaging"
-              : g == "clouds" ? "clouds" : g == "turbulence" ? "turbulence" : "";
+      group = g;
     }
     double v = *f.ref(edit_);
     ImGui::SetNextItemWidth(130.0f * ui_scale_);

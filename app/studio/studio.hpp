@@ -95,8 +95,8 @@ class Studio {
   void export_schedule_csv(const std::string& path) const;
 
   /// One UI frame: advance time by dt, poll the job, build the panels and place the scene(s). Call
-  /// between ImGui::NewFrame() and ImGui::Render(), with the window's size in pixels.
-  void frame(double dt_s, int fb_width, int fb_height, float fb_scale);
+  /// between ImGui::NewFrame() and ImGui::Render(); fb_scale is framebuffer pixels per window unit.
+  void frame(double dt_s, float fb_scale);
   /// Draws the scene(s) straight into the window's framebuffer where frame() placed them: after
   /// the window is cleared, before the UI's draw data (which has no background there) goes on top.
   /// Restores the UI's ImGui context.
@@ -120,7 +120,7 @@ class Studio {
 
  private:
   void set_instance(std::unique_ptr<Instance> inst, std::string source);
-  void rebuild_slots(int width, int height, float fb_scale);
+  void rebuild_slots(int width, int height);
   void take_job_result();
   const Schedule* schedule_a() const;
 
