@@ -172,14 +172,20 @@ std::string log_without_time(const std::string& csv) {
   return out;
 }
 
-TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterruptedOneEnds) {
+// A training run small enough for a unit test: 8 targets, fast exploration decay, batch 16.
+TrainConfig tiny_training(int episodes, uint64_t seed) {
   TrainConfig c;
   c.n = 8;
-  c.episodes = 40;
-  c.seed = 21;
+  c.episodes = episodes;
+  c.seed = seed;
   c.learning_rate = 1e-3;
   c.epsilon_decay = 0.95;
   c.batch_size = 16;
+  return c;
+}
+
+TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterruptedOneEnds) {
+  TrainConfig c = tiny_training(40, 21);
   c.replay_capacity = 200;  // small, so the ring buffer wraps before the interruption
   c.checkpoint_every = 10;
   c.output = (dir / "whole.pt").string();
@@ -210,13 +216,7 @@ TEST_F(ModelFiles, AnInterruptedRunResumedFromItsCheckpointEndsWhereAnUninterrup
 }
 
 TEST_F(ModelFiles, TwoThreadsTrainToExactlyTheSameNumbersAsOne) {
-  TrainConfig c;
-  c.n = 8;
-  c.episodes = 30;
-  c.seed = 5;
-  c.learning_rate = 1e-3;
-  c.epsilon_decay = 0.95;
-  c.batch_size = 16;
+  TrainConfig c = tiny_training(30, 5);
   c.replay_capacity = 300;
   c.output = (dir / "one.pt").string();
   train_dqn(c, nullptr);
