@@ -260,7 +260,10 @@ Runner add_demo(CLI::App& app) {
           "Default scenario (" + sc.name + "), N = " + std::to_string(opt->n) + " targets, seed " +
           std::to_string(opt->seed) + ": " + std::to_string(inst.nodes.size()) + " candidate nodes over " +
           f2(sc.observation_period_s, "%.1f") + " s. Every scheduler ran on the same instance; the optimum (exact) is " +
-          (optimum ? f2(*optimum, "%.3f") : std::string("not proven")) + ". Best schedule: **" + best->name + "**.";
+          (optimum ? f2(*optimum, "%.3f")
+                   : "not proven (exact " + best_exact.report.stopped + "; upper bound " +
+                         f2(best_exact.report.upper_bound.value_or(0.0), "%.3f") + ")") +
+          ". Best schedule: **" + best->name + "**.";
       std::string md = "# AEOS Planner demo report\n\n" + intro + "\n\n## Comparison\n\n" + table + "\n## Charts\n\n";
       for (const Figure& f : figs) md += "![" + f.caption + "](" + f.file + ")\n\n*" + f.caption + "*\n\n";
       md += "## Key frames of the best schedule\n\n";

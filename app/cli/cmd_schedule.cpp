@@ -56,8 +56,11 @@ Runner add_schedule(CLI::App& app) {
     if (m.profit_pct_of_optimum) {
       std::printf("optimum %.4f: this schedule earns %.2f %% of it\n", *m.optimum, *m.profit_pct_of_optimum);
     } else {
-      std::printf("optimum not proven within %.1f s (best %.4f, bound %.4f)\n", opt->time_limit_s,
-                  best.total_profit(), best.report.upper_bound.value_or(0.0));
+      const double ub = best.report.upper_bound.value_or(0.0);
+      std::printf("optimum not proven: exact %s; its best %.4f, upper bound %.4f, gap at most %.1f %% "
+                  "(a longer --time-limit may prove it)\n",
+                  best.report.stopped.c_str(), best.total_profit(), ub,
+                  ub > 0.0 ? 100.0 * (ub - best.total_profit()) / ub : 0.0);
     }
     std::printf("wrote %s%s%s (%.3f s)\n", opt->output.c_str(), opt->csv.empty() ? "" : " and ", opt->csv.c_str(),
                 s.report.wall_s);

@@ -611,7 +611,7 @@ void Studio::panel_schedulers() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name.c_str());
       if (s.report.upper_bound && !s.report.proven_optimal && ImGui::IsItemHovered())
-        ImGui::SetTooltip("time limit reached: bound %.3f", *s.report.upper_bound);
+        ImGui::SetTooltip("not proven optimal: %s\nupper bound %.3f", s.report.stopped.c_str(), *s.report.upper_bound);
       ImGui::TableNextColumn();
       ImGui::Text("%.3f", m.profit);
       ImGui::TableNextColumn();

@@ -30,8 +30,17 @@ struct Batch {
   torch::Tensor actions;      ///< [B, n] bool: available nodes
 };
 
-/// Pads every state to the largest in the list.
-Batch make_batch(const std::vector<const StateView*>& states, FeatureSet features);
+/// Pads every state to the largest in the list. Without `with_bias`, bias stays undefined (for
+/// callers that take it in rows, make_bias_rows).
+Batch make_batch(const std::vector<const StateView*>& states, FeatureSet features, bool with_bias = true);
+
+/// Rows [r0, r1) of one state's bias over n >= 1 + available positions: (r1 - r0) x n floats,
+/// row-major, into `out`. make_batch builds its [n, n] block with it; large states take it a block
+/// of rows at a time (QNetworkImpl::forward_rows) so that no [n, n] array is ever held.
+void fill_bias_rows(const StateView& s, int64_t n, int64_t r0, int64_t r1, float* out);
+
+/// Rows [r0, r1) of one unpadded state's bias as a [1, 1, r1 - r0, 1 + available] tensor.
+torch::Tensor make_bias_rows(const StateView& s, int64_t r0, int64_t r1);
 
 /// Sets torch's intra-op threads and keeps OpenBLAS (which torch calls for matrix products) to one
 /// thread: its own spinning worker threads otherwise fight torch's for the two cores.

@@ -20,6 +20,11 @@
 
 namespace aeos {
 
+namespace {
+constexpr int64_t kDenseNodes = 1024;  // a dense [n, n] bias of 4 MB and below
+constexpr int64_t kRowBlock = 256;     // rows per attention block above it
+}  // namespace
+
 struct DqnPolicy::Impl {
   learn::LoadedModel model;
   mutable std::mutex mutex;  // torch modules are not documented as safe for concurrent forward
@@ -46,8 +51,15 @@ Schedule DqnPolicy::schedule(const SchedulingGraph& graph) const {
   learn::QNetwork& net = impl_->model.net;
   while (!env.done()) {
     learn::StateView s{&graph, env.last(), env.available()};
-    const learn::Batch b = learn::make_batch({&s}, impl_->model.features);
-    const torch::Tensor q = net->forward(b.x, b.bias).masked_fill(b.actions.logical_not(), -1e30f);
+    // Small states (every N the models were trained on) in one dense forward; large ones with the
+    // attention in row blocks, so memory stays linear in the node count (issue 7, N = 2000).
+    const bool dense = static_cast<int64_t>(s.available.size()) < kDenseNodes;
+    const learn::Batch b = learn::make_batch({&s}, impl_->model.features, dense);
+    const torch::Tensor q =
+        (dense ? net->forward(b.x, b.bias)
+               : net->forward_rows(b.x, [&](int64_t r0, int64_t r1) { return learn::make_bias_rows(s, r0, r1); },
+                                   kRowBlock))
+            .masked_fill(b.actions.logical_not(), -1e30f);
     env.step(s.available[static_cast<size_t>(q.argmax(1).item<int64_t>() - 1)]);
   }
   Schedule out = env.schedule();

@@ -1,6 +1,8 @@
 #include "core/learn/network.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace aeos::learn {
 
@@ -26,6 +28,23 @@ torch::Tensor GatLayerImpl::forward(const torch::Tensor& x, const torch::Tensor&
   return out + bias;
 }
 
+torch::Tensor GatLayerImpl::forward_rows(const torch::Tensor& x, const BiasRows& bias_rows, int64_t rows) {
+  const int64_t n = x.size(1);
+  const torch::Tensor wh = W(x).view({1, n, heads, out_features});
+  const torch::Tensor s_src = (wh * a_src).sum(-1).permute({0, 2, 1});  // [1, H, n]
+  const torch::Tensor s_dst = (wh * a_dst).sum(-1).permute({0, 2, 1}).unsqueeze(-2);  // [1, H, 1, n]
+  const torch::Tensor whp = wh.permute({0, 2, 1, 3});                   // [1, H, n, F]
+  std::vector<torch::Tensor> parts;
+  for (int64_t r0 = 0; r0 < n; r0 += rows) {
+    const int64_t r1 = std::min(n, r0 + rows);
+    const torch::Tensor e = torch::leaky_relu(s_src.slice(2, r0, r1).unsqueeze(-1) + s_dst, 0.2);  // [1, H, c, n]
+    parts.push_back(torch::matmul(torch::softmax(e + bias_rows(r0, r1), -1), whp));                // [1, H, c, F]
+  }
+  torch::Tensor out = torch::cat(parts, 2);
+  out = concat ? out.permute({0, 2, 1, 3}).reshape({1, n, heads * out_features}) : out.mean(1);
+  return out + bias;
+}
+
 QNetworkImpl::QNetworkImpl(const NetConfig& c) : config(c) {
   gat1 = register_module("gat1", GatLayer(c.features, c.hidden, c.heads, true));
   gat2 = register_module("gat2", GatLayer(c.hidden * c.heads, c.hidden, c.heads, false));
@@ -35,6 +54,12 @@ QNetworkImpl::QNetworkImpl(const NetConfig& c) : config(c) {
 torch::Tensor QNetworkImpl::forward(const torch::Tensor& x, const torch::Tensor& bias_mask) {
   torch::Tensor h = torch::elu(gat1(x, bias_mask));
   h = torch::elu(gat2(h, bias_mask));
+  return head(h).squeeze(-1);
+}
+
+torch::Tensor QNetworkImpl::forward_rows(const torch::Tensor& x, const BiasRows& bias_rows, int64_t rows) {
+  torch::Tensor h = torch::elu(gat1->forward_rows(x, bias_rows, rows));
+  h = torch::elu(gat2->forward_rows(h, bias_rows, rows));
   return head(h).squeeze(-1);
 }
 

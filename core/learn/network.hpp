@@ -9,12 +9,22 @@
 #pragma once
 #include <torch/torch.h>
 
+#include <functional>
+
 namespace aeos::learn {
+
+/// Rows [r0, r1) of one state's attention bias, [1, 1, r1 - r0, n] (see make_bias_rows).
+using BiasRows = std::function<torch::Tensor(int64_t r0, int64_t r1)>;
 
 struct GatLayerImpl : torch::nn::Module {
   /// in_features -> heads x out_features; heads are concatenated (concat) or averaged.
   GatLayerImpl(int64_t in_features, int64_t out_features, int64_t heads, bool concat);
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& bias);
+  /// The same layer for one state (x is [1, n, F]), attention taken `rows` rows at a time: the
+  /// bias and the scores never exist as [n, n], so memory grows with n, not n^2 (issue 7: N = 2000
+  /// is about 6000 nodes, whose dense bias alone would be 144 MB). Each row's softmax and weighted
+  /// sum are independent of the others, so this is the dense forward, reordered.
+  torch::Tensor forward_rows(const torch::Tensor& x, const BiasRows& bias_rows, int64_t rows);
 
   int64_t in_features, out_features, heads;
   bool concat;
@@ -35,6 +45,8 @@ struct QNetworkImpl : torch::nn::Module {
   explicit QNetworkImpl(const NetConfig& c);
   /// Q value of every node, [B, n] (padding and non-actions are masked by the caller).
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& bias);
+  /// forward() for one state with attention in blocks of `rows` rows (GatLayerImpl::forward_rows).
+  torch::Tensor forward_rows(const torch::Tensor& x, const BiasRows& bias_rows, int64_t rows);
 
   NetConfig config;
   GatLayer gat1{nullptr}, gat2{nullptr};

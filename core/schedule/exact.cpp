@@ -8,13 +8,20 @@
 // are left out: eq. (1) is subadditive and eq. (2) a metric, so dropping a node from a feasible
 // sequence keeps it feasible, and such nodes add nothing.
 //
-// Past the time limit (or the label budget) the search keeps only the best labels of each node
-// and goes on; every label it drops contributes its profit plus the best relaxed completion (a
-// longest path that may repeat targets) to an upper bound, so the result comes with a bound and a
-// gap instead of a claim.
+// At the time limit (or the label budget) the search stops where it is: the nodes before that
+// point carry all their labels, the later ones none. It returns the better of its best label
+// completed by the greedy rule and the greedy schedule itself, and an upper bound that holds for
+// every path: one that touches a searched node has a prefix whose profit some kept label at its
+// last searched node u matches or beats, plus at most the best relaxed completion after u (a
+// longest path that may repeat targets); one that does not starts at an unsearched node v and earns
+// at most relaxed(v). So a stopped search says how far it got and how far from proven it is,
+// within its limit, instead of claiming an optimum.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <string>
 
+#include "core/schedule/environment.hpp"
 #include "core/schedule/schedulers.hpp"
 #include "core/geometry/transition.hpp"
 
@@ -30,7 +37,17 @@ struct Label {
   uint32_t set_size;
 };
 
-constexpr size_t kBeamWidth = 64;  // labels kept per node once the time limit is reached
+// The path of a label, from the start.
+std::vector<int> path_of(const std::vector<std::vector<Label>>& labels, int node, int label) {
+  std::vector<int> path;
+  for (int v = node, k = label; v >= 0;) {
+    path.push_back(v);
+    const Label& l = labels[static_cast<size_t>(v)][static_cast<size_t>(k)];
+    v = l.parent_node, k = l.parent_label;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
 
 }  // namespace
 
@@ -59,18 +76,27 @@ Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& op
 
   std::vector<std::vector<Label>> labels(nodes.size());
   std::vector<int32_t> pool;  // the label sets, back to back, each sorted
-  double dropped_bound = 0.0;
-  bool truncated = false;
   long long created = 0;
+  size_t searched = 0;  // order[0, searched) carry all their labels
+  std::string stop;
 
   std::vector<Label> fresh;
   std::vector<int32_t> scratch;
   std::vector<int> preds;
-  for (int v : order) {
+  for (; searched < order.size(); ++searched) {
+    const int v = order[searched];
+    char why[96] = "";
+    if (elapsed() > options.time_limit_s)
+      std::snprintf(why, sizeof why, "its time limit (%g s)", options.time_limit_s);
+    else if (created > options.max_labels)
+      std::snprintf(why, sizeof why, "its label budget (%lld labels)", options.max_labels);
+    if (why[0] != '\0') {
+      stop = why;
+      break;
+    }
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
     const Node& nv = nodes[static_cast<size_t>(v)];
     const double t_v = nv.t_s;
-    if (!truncated && (elapsed() > options.time_limit_s || created > options.max_labels)) truncated = true;
-    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
 
     // Predecessors among useful nodes: earlier nodes with an edge to v.
     preds.clear();
@@ -124,12 +150,7 @@ Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& op
           break;
         }
       }
-      if (dominated) continue;
-      if (truncated && kept.size() >= kBeamWidth) {
-        dropped_bound = std::max(dropped_bound, cand.profit + relaxed[static_cast<size_t>(v)] - nv.profit);
-        continue;
-      }
-      kept.push_back(cand);
+      if (!dominated) kept.push_back(cand);
     }
     // Compact the pool: move the kept sets down over this node's scratch area.
     std::vector<int32_t> keep_sets;
@@ -143,34 +164,50 @@ Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& op
     pool.insert(pool.end(), keep_sets.begin(), keep_sets.end());
   }
 
-  // The best label anywhere ends the optimal path.
+  // The best label anywhere ends the best path found; the bound (see the top) over the searched
+  // nodes' labels and the unsearched start nodes.
   int best_node = -1, best_label = -1;
-  double best = 0.0;
-  for (int v : order) {
+  double best = 0.0, bound = 0.0;
+  for (size_t i = 0; i < searched; ++i) {
+    const int v = order[i];
     const auto& lv = labels[static_cast<size_t>(v)];
-    for (size_t k = 0; k < lv.size(); ++k)
+    const double tail = relaxed[static_cast<size_t>(v)] - nodes[static_cast<size_t>(v)].profit;
+    for (size_t k = 0; k < lv.size(); ++k) {
       if (lv[k].profit > best) best = lv[k].profit, best_node = v, best_label = static_cast<int>(k);
+      bound = std::max(bound, lv[k].profit + tail);
+    }
   }
-  std::vector<int> path;
-  for (int v = best_node, k = best_label; v >= 0;) {
-    path.push_back(v);
-    const Label& l = labels[static_cast<size_t>(v)][static_cast<size_t>(k)];
-    v = l.parent_node, k = l.parent_label;
-  }
-  std::reverse(path.begin(), path.end());
+  for (size_t i = searched; i < order.size(); ++i)
+    if (graph.start_successors().test(order[i])) bound = std::max(bound, relaxed[static_cast<size_t>(order[i])]);
 
   Schedule s;
-  s.algorithm = "exact";
-  Attitude prev = kStartAttitude;
-  for (int v : path) {
-    const Node& n = nodes[static_cast<size_t>(v)];
-    s.observations.push_back({n, v, transition_time_s(prev, n.attitude)});
-    prev = n.attitude;
+  const std::vector<int> path = best_node >= 0 ? path_of(labels, best_node, best_label) : std::vector<int>{};
+  if (stop.empty()) {
+    Attitude prev = kStartAttitude;
+    for (int v : path) {
+      const Node& n = nodes[static_cast<size_t>(v)];
+      s.observations.push_back({n, v, transition_time_s(prev, n.attitude)});
+      prev = n.attitude;
+    }
+    s.report.proven_optimal = true;
+    bound = best;
+  } else {
+    Environment env(graph);
+    for (int v : path) env.step(v);
+    greedy_complete(env);
+    s = env.schedule();
+    if (Schedule g = schedule_greedy(graph); g.total_profit() > s.total_profit()) s = std::move(g);
+    s.report = {};
+    s.report.proven_optimal = s.total_profit() >= bound - 1e-9;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "stopped at %s after %zu of %zu useful nodes (%.0f %%)", stop.c_str(), searched,
+                  order.size(), 100.0 * static_cast<double>(searched) / static_cast<double>(order.size()));
+    s.report.stopped = buf;
   }
+  s.algorithm = "exact";
   s.report.wall_s = elapsed();
   s.report.labels = created;
-  s.report.proven_optimal = !truncated || dropped_bound <= best;
-  s.report.upper_bound = std::max(best, dropped_bound);
+  s.report.upper_bound = std::max(bound, s.total_profit());
   return s;
 }
 

@@ -6,11 +6,9 @@
 
 namespace aeos {
 
-Schedule schedule_greedy(const SchedulingGraph& graph) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Instance& inst = graph.instance();
+void greedy_complete(Environment& env) {
+  const Instance& inst = env.graph().instance();
   const double d = inst.scenario.targets.observation_duration_s;
-  Environment env(graph);
   while (!env.done()) {
     const double free_s = env.last() < 0 ? kStartTimeS : inst.nodes[static_cast<size_t>(env.last())].t_s + d;
     int pick = -1;
@@ -24,6 +22,12 @@ Schedule schedule_greedy(const SchedulingGraph& graph) {
     if (pick < 0) break;
     env.step(pick);
   }
+}
+
+Schedule schedule_greedy(const SchedulingGraph& graph) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Environment env(graph);
+  greedy_complete(env);
   Schedule s = env.schedule();
   s.algorithm = "greedy";
   s.report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -27,6 +27,7 @@ struct SolverReport {
   bool proven_optimal = false;    ///< the schedule's profit is the optimum over the candidate nodes
   std::optional<double> upper_bound;  ///< no schedule over the candidate nodes earns more
   long long labels = 0;           ///< work done (labels created), for `exact`
+  std::string stopped;            ///< why and where `exact` stopped short of a proof ("" if it finished)
   bool operator==(const SolverReport&) const = default;
 };
 

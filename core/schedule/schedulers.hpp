@@ -39,6 +39,11 @@ Schedule schedule_max_targets(const SchedulingGraph& graph);
 /// largest profit per second consumed (waiting + slew + capture); never a node of profit 0.
 Schedule schedule_greedy(const SchedulingGraph& graph);
 
+class Environment;
+/// The greedy rule from wherever `env` stands until nothing useful is left (exact's completion of
+/// a search stopped at its limit).
+void greedy_complete(Environment& env);
+
 /// The optimum of eq. (4) over the candidate nodes (see exact.cpp).
 Schedule schedule_exact(const SchedulingGraph& graph, const SchedulerOptions& options = {});
 

@@ -148,6 +148,18 @@ TEST_F(Cli, ScheduleWritesJsonAndCsvAndCheckAcceptsIt) {
   }
 }
 
+
+TEST_F(Cli, ExactPastItsTimeLimitSaysHowFarItGotAndStillWritesAFeasibleSchedule) {
+  // N = 600 takes exact well over 1 ms to prove (about 0.1 s here), so a 1 ms limit stops it.
+  const std::string inst = (dir / "inst.json").string(), out = (dir / "exact.json").string();
+  ASSERT_EQ(run("generate --n 600 --seed 3 -o " + inst).code, 0);
+  const RunResult r = run("schedule " + inst + " --algo exact --time-limit 0.001 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("optimum not proven: exact stopped at its time limit (0.001 s) after "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("upper bound"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(out).find("\"proven_optimal\": false"), std::string::npos);
+  EXPECT_EQ(run("check " + inst + " " + out).code, 0);
+}
 TEST_F(Cli, ScheduleAndCheckRefuseBadInput) {
   const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
   ASSERT_EQ(run("generate --n 20 --seed 1 -o " + a).code, 0);

@@ -79,6 +79,32 @@ TEST(Gat, PaddingDoesNotChangeTheRealNodes) {
   EXPECT_TRUE(torch::allclose(qa, qb, 1e-5, 1e-6));
 }
 
+TEST(Gat, AttentionInRowBlocksEqualsTheDenseForward) {
+  // The large-N inference path (issue 7) must be the dense network, reordered: uneven blocks,
+  // two heads so the concatenation and the mean are both exercised, after one step so the state
+  // has a real last node.
+  torch::manual_seed(5);
+  learn::QNetwork net(learn::NetConfig{3, 8, 2});
+  const Instance inst = generate_instance(case_scenario(1), 60, 9);
+  const SchedulingGraph g(inst);
+  Environment env(g);
+  env.step(env.available()[2]);
+  const learn::StateView s{&g, env.last(), env.available()};
+  ASSERT_GT(s.available.size(), 40u);
+  torch::NoGradGuard ng;
+  const learn::Batch b = learn::make_batch({&s}, learn::FeatureSet::kPaper);
+  const learn::Batch nb = learn::make_batch({&s}, learn::FeatureSet::kPaper, false);
+  EXPECT_FALSE(nb.bias.defined());
+  ASSERT_TRUE(torch::equal(b.x, nb.x));
+  const torch::Tensor dense = net->forward(b.x, b.bias);
+  const torch::Tensor rows =
+      net->forward_rows(nb.x, [&](int64_t r0, int64_t r1) { return learn::make_bias_rows(s, r0, r1); }, 17);
+  ASSERT_EQ(rows.sizes(), dense.sizes());
+  EXPECT_TRUE(torch::allclose(rows, dense, 1e-5, 1e-6)) << (rows - dense).abs().max().item<float>();
+  // And the bias rows are the dense bias's rows.
+  EXPECT_TRUE(torch::equal(learn::make_bias_rows(s, 5, 30), b.bias.slice(2, 5, 30)));
+}
+
 class ModelFiles : public ::testing::Test {
  protected:
   fs::path dir = fs::temp_directory_path() / ("aeos_learn_" + std::to_string(::getpid()));

@@ -132,6 +132,45 @@ TEST(Schedulers, ExactUnderATinyTimeLimitReturnsAFeasibleScheduleWithAValidBound
   ASSERT_TRUE(cut.report.upper_bound);
   EXPECT_LE(cut.total_profit(), full.total_profit() + 1e-9);
   EXPECT_GE(*cut.report.upper_bound, full.total_profit() - 1e-9);
+  EXPECT_NE(cut.report.stopped.find("stopped at its time limit (0 s) after 0 of"), std::string::npos) << cut.report.stopped;
+  EXPECT_TRUE(full.report.stopped.empty());
+}
+
+TEST(Schedulers, ExactStoppedPartwayKeepsAValidBoundAndBeatsNeitherTheOptimumNorLosesToGreedy) {
+  // The label budget stops the search at a reproducible point (the clock would not). Whatever the
+  // point, the bound must hold the true optimum and the schedule must be feasible and no worse
+  // than greedy's; the bound must tighten as the budget grows.
+  for (uint64_t seed : {5u, 6u, 7u}) {
+    const Instance inst = generate_instance(case_scenario(1), 80, seed);
+    const SchedulingGraph g(inst);
+    const Schedule full = schedule_exact(g);
+    ASSERT_TRUE(full.report.proven_optimal);
+    const double greedy = schedule_greedy(g).total_profit();
+    double last_bound = 1e300;
+    for (long long budget : {0LL, 50LL, 500LL, 5000LL}) {
+      SchedulerOptions o;
+      o.max_labels = budget;
+      const Schedule cut = schedule_exact(g, o);
+      SCOPED_TRACE("seed " + std::to_string(seed) + " budget " + std::to_string(budget));
+      EXPECT_TRUE(check_schedule(inst, cut).empty());
+      EXPECT_GE(cut.total_profit(), greedy - 1e-12);
+      EXPECT_LE(cut.total_profit(), full.total_profit() + 1e-9);
+      ASSERT_TRUE(cut.report.upper_bound);
+      EXPECT_GE(*cut.report.upper_bound, full.total_profit() - 1e-9);
+      EXPECT_LE(*cut.report.upper_bound, last_bound + 1e-9);
+      last_bound = *cut.report.upper_bound;
+      if (budget <= 50) {
+        ASSERT_FALSE(cut.report.stopped.empty());  // these really stop partway
+      }
+      if (cut.report.stopped.empty()) {
+        EXPECT_TRUE(cut.report.proven_optimal);
+        EXPECT_NEAR(cut.total_profit(), full.total_profit(), 1e-9);
+      } else {
+        EXPECT_NE(cut.report.stopped.find("stopped at its label budget"), std::string::npos) << cut.report.stopped;
+        EXPECT_EQ(cut.report.proven_optimal, cut.total_profit() >= *cut.report.upper_bound - 1e-9);
+      }
+    }
+  }
 }
 
 TEST(Schedulers, BaselinesFollowTheirRules) {
@@ -187,11 +226,12 @@ TEST(Schedulers, TargetsWithoutCandidatesAreSkippedNotRead) {
   Instance inst = generate_instance(Scenario{}, 6, 2);
   inst.nodes.erase(inst.nodes.begin() + 12, inst.nodes.end());  // targets 4 and 5 lose their nodes
   const SchedulingGraph graph(inst);
-  for (const std::string& algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
+  for (const std::string algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
     const Schedule s = run_scheduler(algo, graph);
     // max-targets picks its own capture times (node -1), not candidates, so it may take them.
-    if (algo != "max-targets")
+    if (algo != "max-targets") {
       for (const Observation& o : s.observations) EXPECT_LT(o.node.target, 4) << algo;
+    }
     EXPECT_TRUE(check_schedule(inst, s).empty()) << algo << "\n" << join(check_schedule(inst, s));
   }
 }
