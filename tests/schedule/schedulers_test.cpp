@@ -136,7 +136,7 @@ TEST(Schedulers, ExactUnderATinyTimeLimitReturnsAFeasibleScheduleWithAValidBound
   EXPECT_TRUE(full.report.stopped.empty());
 }
 
-TEST(Schedulers, ExactStoppedPartwayKeepsAValidBoundAndBeatsNeitherTheOptimumNorLosesToGreedy) {
+TEST(Schedulers, ExactStoppedPartwayIsFeasibleNoWorseThanGreedyAndItsBoundHoldsTheOptimum) {
   // The label budget stops the search at a reproducible point (the clock would not). Whatever the
   // point, the bound must hold the true optimum and the schedule must be feasible and no worse
   // than greedy's; the bound must tighten as the budget grows.
