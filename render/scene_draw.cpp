@@ -11,6 +11,7 @@
 #include "render/canvas.hpp"
 #include "render/coastline.hpp"
 #include "render/draw_util.hpp"
+#include "render/gl/gl_api.hpp"
 #include "render/scene.hpp"
 
 namespace aeos::render {
@@ -79,6 +80,39 @@ void draw_target_marker(ImDrawList* dl, ImVec2 c, float h, TargetState st, const
       dl->AddLine(ImVec2(a.x, b.y), ImVec2(b.x, a.y), col, 1.4f * s);
       break;
   }
+}
+
+// A polyline cut to the runs of segments that touch `clip` grown by `margin`: a long coastline or
+// track of which only a stretch is in view costs only that stretch. Every segment ImGui gets is
+// a triangle pair (or four) that software GL sets up even where it is clipped away; off-view
+// coastline points were 15 000 of the studio's 26 000 vertices a frame (issue 6).
+void add_polyline_clipped(ImDrawList* dl, const std::vector<ImVec2>& pts, const Rect& clip, float margin,
+                          uint32_t col, float thickness) {
+  std::vector<ImVec2> run;
+  auto flush = [&] {
+    if (run.size() >= 2) dl->AddPolyline(run.data(), static_cast<int>(run.size()), col, 0, thickness);
+    run.clear();
+  };
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const ImVec2 a = pts[i - 1], b = pts[i];
+    const bool touches = std::max(a.x, b.x) >= clip.x0 - margin && std::min(a.x, b.x) <= clip.x1 + margin &&
+                         std::max(a.y, b.y) >= clip.y0 - margin && std::min(a.y, b.y) <= clip.y1 + margin;
+    if (!touches) {
+      flush();
+      continue;
+    }
+    if (run.empty()) run.push_back(a);
+    run.push_back(b);
+  }
+  flush();
+}
+
+// An image whose texels are all opaque, drawn with blending off: the same pixels, and software GL
+// then writes them without reading the framebuffer back.
+void add_opaque_image(ImDrawList* dl, ImTextureID tex, ImVec2 a, ImVec2 b) {
+  dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+  dl->AddImage(tex, a, b);
+  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
 void draw_panel_frame(ImDrawList* dl, const Rect& r, const Palette& p, float s) {
@@ -465,7 +499,7 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view)
                        v.cross_min() >= static_cast<double>(raster_iy0_) * k_cloud &&
                        v.cross_max() <= static_cast<double>(raster_iy1_ + 1) * k_cloud;
   if (!covered) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(palette_.background));
-  dl->AddImage(weather_tex_->id(),
+  add_opaque_image(dl, weather_tex_->id(),
                P({static_cast<double>(raster_ix1_ + 1) * k_cloud, static_cast<double>(raster_iy1_ + 1) * k_cloud}),
                P({static_cast<double>(raster_ix0_) * k_cloud, static_cast<double>(raster_iy0_) * k_cloud}));
   // Coastlines.
@@ -479,14 +513,13 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view)
       if (pts.empty() || std::abs(q.x - pts.back().x) + std::abs(q.y - pts.back().y) > 2.0f) pts.push_back(q);
     }
     // A whole-pixel width takes ImGui's textured anti-aliased line path: 2 vertices a point
-    // instead of 4, which matters for the thousands of coastline points in view.
-    if (pts.size() >= 2)
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.coastline), 0, std::max(1.0f, std::round(s)));
+    // instead of 4, which matters for the hundreds of coastline points in view.
+    add_polyline_clipped(dl, pts, r, 4.0f * s, rgb(palette_.coastline), std::max(1.0f, std::round(s)));
   }
-  // Field of regard.
+  // Field of regard: the outline only. A tinted fill costs a blended pass over a quarter of the
+  // panel each frame under software GL (about 1 ms of the studio's 16 ms budget, issue 6).
   pts.clear();
   for (const StripKm& k : scene_.field_of_regard(t_s)) pts.push_back(P(k));
-  dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), rgb(palette_.field_of_regard, 28));
   dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.field_of_regard, 230), ImDrawFlags_Closed,
                   2.0f * s);
   // Ground track: flown solid, coming dashed.
@@ -494,10 +527,8 @@ void SceneRenderer::draw_zoom(ImDrawList* dl, double t_s, const FrameView& view)
   for (size_t i = 0; i < track_t_.size() && track_t_[i] <= t_s; ++i) pts.push_back(P(track_km_[i]));
   const ImVec2 sat = P(scene_.satellite_strip_km(t_s));
   pts.push_back(sat);
-  if (pts.size() >= 2) {
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(0x000000, 200), 0, 4.5f * s);
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), rgb(palette_.track_flown), 0, 2.5f * s);
-  }
+  add_polyline_clipped(dl, pts, r, 8.0f * s, rgb(0x000000, 200), 4.5f * s);
+  add_polyline_clipped(dl, pts, r, 8.0f * s, rgb(palette_.track_flown), 2.5f * s);
   pts.clear();
   pts.push_back(sat);
   for (size_t i = 0; i < track_t_.size(); ++i) {
@@ -601,7 +632,7 @@ void SceneRenderer::draw_world(ImDrawList* dl, double t_s, const FrameView& view
   const WorldProjection wp{r};
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   // Land and coastlines: one image, texel for pixel (baked in the constructor).
-  dl->AddImage(world_land_tex_->id(), ImVec2(static_cast<float>(world_ox_), static_cast<float>(world_oy_)),
+  add_opaque_image(dl, world_land_tex_->id(), ImVec2(static_cast<float>(world_ox_), static_cast<float>(world_oy_)),
                ImVec2(static_cast<float>(world_ox_ + world_land_tex_->width()),
                       static_cast<float>(world_oy_ + world_land_tex_->height())));
   for (int lon = -180; lon <= 180; lon += 30) {
@@ -714,7 +745,8 @@ void SceneRenderer::draw_timeline(ImDrawList* dl, double t_s, const FrameView& v
   const float s = layout_.scale;
   const Rect& r = layout_.timeline;
   const Instance& inst = scene_.instance();
-  dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), rgb(0x0B1520));
+  // No background fill: the frame's clear colour is the panel background (software GL pays for
+  // every blended pixel, and this panel is a sixth of the frame).
   dl->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   ImFont* f = canvas_.font(FontSize::kSmall);
   const float px = canvas_.font_px(FontSize::kSmall);
