@@ -19,6 +19,7 @@ add_library(aeos_core STATIC
   scenario/json_reader.cpp
   scenario/instance_stats.cpp
   io/files.cpp
+  learn/model_meta.cpp   # torch-free: model metadata and the manifest (fuzzed)
   schedule/graph.cpp
   schedule/environment.cpp
   schedule/check.cpp

@@ -19,6 +19,7 @@ aeos_test(scenario_tests
   scenario/scenario_test.cpp scenario/bad_input_test.cpp scenario/instance_test.cpp)
 aeos_test(schedule_tests schedule/schedulers_test.cpp schedule/environment_test.cpp)
 aeos_test(cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
+aeos_test(model_meta_tests learn/model_meta_test.cpp)  # torch-free
 
 # The learned scheduler (torch): its own executable and CTest label so it can be run or skipped apart.
 find_package(Torch REQUIRED)

@@ -11,6 +11,7 @@
 #include "core/io/errors.hpp"
 #include "core/io/files.hpp"
 #include "core/learn/dqn.hpp"
+#include "core/learn/model_meta.hpp"
 #include "core/scenario/json_reader.hpp"
 #include "render/charts.hpp"
 
@@ -106,33 +107,44 @@ Runner add_train(CLI::App& app) {
 
 namespace aeos::cli {
 
-// aeos models: the metadata of model files, as the manifest that ships beside them.
+// aeos models: the metadata of model files, as the manifest that ships beside them; --check
+// compares a manifest with the model files it lists (CTest runs it on assets/models/).
 Runner add_models(CLI::App& app) {
   struct Options {
     std::vector<std::string> files;
-    std::string output;
+    std::string output, check;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("models", "Print (or write) the manifest of trained model files");
-  sub->add_option("files", opt->files, "Model files")->required();
-  sub->add_option("-o,--output", opt->output, "Write the manifest JSON here instead of printing it");
+  CLI::App* sub = app.add_subcommand("models", "Print (or write) the manifest of trained model files, or check one");
+  auto* files = sub->add_option("files", opt->files, "Model files");
+  auto* check = sub->add_option("--check", opt->check, "Manifest to compare with the model files it lists (exit 1 if they differ)");
+  sub->add_option("-o,--output", opt->output, "Write the manifest JSON here instead of printing it")->excludes(check);
+  files->excludes(check);
   return [opt] {
-    Json list = Json::array();
-    for (const std::string& f : opt->files) {
-      const DqnModelInfo i = DqnPolicy::load(f)->info();
-      list.push_back({{"file", std::filesystem::path(f).filename().string()},
-                      {"preset", i.preset},
-                      {"features", i.features},
-                      {"hidden", i.hidden},
-                      {"heads", i.heads},
-                      {"train_n", i.train_n},
-                      {"episodes", i.train_episodes},
-                      {"seed", i.train_seed},
-                      {"wall_s", i.train_wall_s},
-                      {"final_loss", i.final_loss},
-                      {"commit", i.commit}});
+    namespace fs = std::filesystem;
+    if (!opt->check.empty()) {
+      const std::vector<ManifestEntry> listed =
+          manifest_from_json(parse_json_text(read_text_file(opt->check), opt->check), opt->check);
+      int differ = 0;
+      for (const ManifestEntry& e : listed) {
+        const std::string path = (fs::path(opt->check).parent_path() / e.file).string();
+        const DqnModelInfo actual = DqnPolicy::load(path)->info();
+        if (actual == e.info) continue;
+        ++differ;
+        const Json want = manifest_to_json({e})["models"][0], got = manifest_to_json({{e.file, actual}})["models"][0];
+        for (const auto& [key, value] : want.items())
+          if (got[key] != value)
+            std::fprintf(stderr, "%s: %s: '%s' is %s in the manifest but %s in the model file\n", opt->check.c_str(),
+                         e.file.c_str(), key.c_str(), value.dump().c_str(), got[key].dump().c_str());
+      }
+      if (differ > 0) return 1;
+      std::printf("%s: %zu models, each matching its file\n", opt->check.c_str(), listed.size());
+      return 0;
     }
-    const Json manifest = {{"format", "aeos-models/1"}, {"models", list}};
+    if (opt->files.empty()) throw InputError("models: give model files, or --check MANIFEST");
+    std::vector<ManifestEntry> list;
+    for (const std::string& f : opt->files) list.push_back({fs::path(f).filename().string(), DqnPolicy::load(f)->info()});
+    const Json manifest = manifest_to_json(list);
     if (opt->output.empty()) {
       std::printf("%s\n", manifest.dump(2).c_str());
     } else {

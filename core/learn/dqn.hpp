@@ -70,6 +70,7 @@ struct DqnModelInfo {
   uint64_t train_seed = 0;
   double train_wall_s = 0.0, final_loss = 0.0;
   std::string commit;
+  bool operator==(const DqnModelInfo&) const = default;
 };
 
 /// A trained model for greedy inference.

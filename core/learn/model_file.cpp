@@ -8,7 +8,7 @@
 
 namespace aeos::learn {
 
-bool is_known_preset(const std::string& preset) { return preset == "paper"; }
+bool is_known_preset(const std::string& preset) { return preset_feature_count(preset) > 0; }
 
 FeatureSet preset_features(const std::string& preset) {
   if (preset == "paper") return FeatureSet::kPaper;
@@ -16,18 +16,7 @@ FeatureSet preset_features(const std::string& preset) {
 }
 
 void save_model(const std::string& path, QNetwork& net, const DqnModelInfo& info) {
-  const Json meta = {{"format", kModelFormat},
-                     {"preset", info.preset},
-                     {"features", info.features},
-                     {"hidden", info.hidden},
-                     {"heads", info.heads},
-                     {"train",
-                      {{"n", info.train_n},
-                       {"episodes", info.train_episodes},
-                       {"seed", info.train_seed},
-                       {"wall_s", info.train_wall_s},
-                       {"final_loss", info.final_loss},
-                       {"commit", info.commit}}}};
+  const Json meta = model_meta_to_json(info);
   torch::serialize::OutputArchive archive;
   net->save(archive);
   archive.write("aeos_meta", c10::IValue(meta.dump()));
@@ -58,33 +47,10 @@ LoadedModel load_model(const std::string& path) {
   c10::IValue meta_value;
   if (!archive.try_read("aeos_meta", meta_value) || !meta_value.isString())
     throw InputError(path + ": not an AEOS model file (it has no aeos_meta record)");
-  const Json meta = parse_json_text(meta_value.toStringRef(), path + " (aeos_meta)");
   const std::string where = path + " (aeos_meta)";
-  JsonObjectReader r(meta, where, "");
-  const std::string format = r.string("format");
-  if (format != kModelFormat)
-    r.fail("format", "'" + format + "' is not a model format this build reads (expected '" + kModelFormat + "')");
   LoadedModel m;
-  m.info.preset = r.string("preset");
-  if (!is_known_preset(m.info.preset)) r.fail("preset", "unknown preset '" + m.info.preset + "' (known: paper)");
+  m.info = model_meta_from_json(parse_json_text(meta_value.toStringRef(), where), where);
   m.features = preset_features(m.info.preset);
-  m.info.features = static_cast<int>(r.integer("features", 1, 1024));
-  if (m.info.features != feature_count(m.features))
-    r.fail("features", std::to_string(m.info.features) + " node features, but preset '" + m.info.preset +
-                           "' uses " + std::to_string(feature_count(m.features)));
-  m.info.hidden = static_cast<int>(r.integer("hidden", 1, 4096));
-  m.info.heads = static_cast<int>(r.integer("heads", 1, 64));
-  {
-    JsonObjectReader t = r.object("train");
-    m.info.train_n = static_cast<int>(t.integer("n", 1, 100000));
-    m.info.train_episodes = static_cast<int>(t.integer("episodes", 0, 100000000));
-    m.info.train_seed = t.unsigned_integer("seed");
-    m.info.train_wall_s = t.number("wall_s");
-    m.info.final_loss = t.number("final_loss");
-    m.info.commit = t.string("commit");
-    t.finish();
-  }
-  r.finish();
   m.net = QNetwork(NetConfig{m.info.features, m.info.hidden, m.info.heads});
   std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
   for (const auto& p : m.net->named_parameters()) shapes.emplace_back(p.key(), p.value().sizes().vec());

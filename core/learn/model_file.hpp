@@ -5,11 +5,10 @@
 
 #include "core/learn/batch.hpp"
 #include "core/learn/dqn.hpp"
+#include "core/learn/model_meta.hpp"
 #include "core/learn/network.hpp"
 
 namespace aeos::learn {
-
-inline constexpr const char* kModelFormat = "aeos-dqn/1";
 
 FeatureSet preset_features(const std::string& preset);  ///< throws InputError for unknown presets
 bool is_known_preset(const std::string& preset);

@@ -273,4 +273,26 @@ TEST_F(Cli, TrainWritesAModelThatScheduleUsesAndBadModelsAreRefused) {
   EXPECT_EQ(run("train --n 8 --preset fancy -o " + model).code, 2);
 }
 
+TEST_F(Cli, ShippedManifestMatchesTheShippedModelsAndADifferenceIsNamed) {
+  const std::string models = std::string(AEOS_SOURCE_DIR) + "/assets/models";
+  const RunResult ok = run("models --check " + models + "/manifest.json");
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("each matching its file"), std::string::npos) << ok.out;
+  // A manifest beside a copy of the N = 40 model, with its loss changed and its commit, and one
+  // that is not valid.
+  fs::copy_file(models + "/dqn-n40.pt", dir / "dqn-n40.pt");
+  std::string text = slurp(models + "/manifest.json");
+  const size_t at = text.find("\"final_loss\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find(',', at) - at, "\"final_loss\": 9.5");
+  std::ofstream(dir / "manifest.json") << text.substr(0, text.find("    },")) << "    }\n  ]\n}\n";
+  const RunResult differ = run("models --check " + (dir / "manifest.json").string());
+  EXPECT_EQ(differ.code, 1) << differ.out;
+  EXPECT_NE(differ.out.find("dqn-n40.pt: 'final_loss' is 9.5 in the manifest but 0.248"), std::string::npos) << differ.out;
+  std::ofstream(dir / "bad.json") << R"({"format": "aeos-models/1", "models": [{"file": "../x.pt"}]})";
+  const RunResult bad = run("models --check " + (dir / "bad.json").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("key 'models[0].file': '../x.pt' is not a plain file name"), std::string::npos) << bad.out;
+}
+
 }  // namespace

@@ -22,6 +22,7 @@ aeos_fuzz_target(fuzz_scenario fuzz_scenario.cpp)
 aeos_fuzz_target(fuzz_instance fuzz_instance.cpp)
 aeos_fuzz_target(fuzz_schedule fuzz_schedule.cpp)
 aeos_fuzz_target(fuzz_eval_csv fuzz_eval_csv.cpp)
+aeos_fuzz_target(fuzz_model_meta fuzz_model_meta.cpp)
 
 # The command line: the real subcommand registrations (app/cli), parsed and never run. Two pieces
 # cannot be compiled by clang 14 and are left out: aeos_learn (LibTorch's headers fail in C++20
