@@ -88,7 +88,7 @@ Runner add_demo(CLI::App& app) {
   sub->add_option("--gl", opt->gl, "Offscreen OpenGL: osmesa or egl")->default_val("osmesa");
   sub->add_option("--video-size", opt->size, "Video frame size")->default_val("960x540");
   sub->add_option("--fps", opt->fps, "Video frames per second")->default_val(30)->check(CLI::Range(1, 120));
-  sub->add_option("--speed", opt->speed, "Simulated seconds per video second")->default_val(60.0)->check(CLI::PositiveNumber);
+  sub->add_option("--speed", opt->speed, "Simulated seconds per video second")->default_val(60.0)->check(finite_positive());
   sub->add_flag("--no-video", opt->no_video, "Skip the video");
   return [opt] {
     const auto t_start = std::chrono::steady_clock::now();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/validators.hpp"
 #include "app/cli/progress.hpp"
 #include "core/io/errors.hpp"
 #include "core/scenario/instance_json.hpp"
@@ -47,15 +48,15 @@ Runner add_render(CLI::App& app) {
   sub->add_option("--mp4", opt->mp4, "Also write an H.264 MP4 (needs ffmpeg on the PATH)");
   sub->add_option("--size", opt->size, "Frame size WIDTHxHEIGHT")->default_val("1280x720");
   sub->add_option("--fps", opt->fps, "Frames per video second")->default_val(30);
-  sub->add_option("--speed", opt->speed, "Simulated seconds per video second")->default_val(50.0);
-  sub->add_option("--from", opt->from, "Start time, s")->default_val(0.0);
-  sub->add_option("--to", opt->to, "End time, s (default: the observation period)");
-  sub->add_option("--still", opt->still, "Write one frame at this time instead of a sequence");
+  sub->add_option("--speed", opt->speed, "Simulated seconds per video second")->default_val(50.0)->check(finite_positive());
+  sub->add_option("--from", opt->from, "Start time, s")->default_val(0.0)->check(finite_number());
+  sub->add_option("--to", opt->to, "End time, s (default: the observation period)")->check(finite_number());
+  sub->add_option("--still", opt->still, "Write one frame at this time instead of a sequence")->check(finite_number());
   sub->add_flag("--dry-run", opt->dry_run, "Draw and read back every frame but write nothing (measures the renderer)");
   sub->add_option("--gl", opt->gl, "Offscreen OpenGL: osmesa (default) or egl")->default_val("osmesa");
   sub->add_option("--slew-power", opt->slew_power_w, "Power drawn while slewing, W (energy metric)")
       ->default_val(100.0)
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   return [opt] {
     render::VideoJob job;
     parse_size(opt->size, &job.width, &job.height);

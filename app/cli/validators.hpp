@@ -36,4 +36,18 @@ inline CLI::Validator finite_positive() {
       "POSITIVE", "finite positive");
 }
 
+/// A finite number (a time in seconds: NaN or inf would otherwise reach the renderer's range check
+/// as a confusing "need from <= to (got nan ...)").
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
+          return "Value " + s + " is not a finite number";
+        return {};
+      },
+      "FINITE", "finite");
+}
+
 }  // namespace aeos::cli

@@ -79,6 +79,26 @@ TEST_F(Robustness, NanAndInfiniteNumbersOnTheCommandLineAreRefused) {
   EXPECT_FALSE(fs::exists(p("ev")));
 }
 
+// Regression: `render --slew-power nan` rendered (CLI::PositiveNumber lets NaN through), and a
+// NaN --from reached the renderer as "need from <= to (got nan and 1623.79)".
+TEST_F(Robustness, NanInRenderAndDemoOptionsIsRefusedBeforeAnythingIsWritten) {
+  ASSERT_EQ(run("generate --n 5 -o " + p("i.json")).code, 0);
+  ASSERT_EQ(run("schedule " + p("i.json") + " --algo greedy -o " + p("s.json")).code, 0);
+  const std::string render = "render " + p("i.json") + " --schedule " + p("s.json") + " --out " + p("frames") + " ";
+  for (const char* opt : {"--from nan", "--to inf", "--still nan", "--speed nan", "--speed -2", "--slew-power nan"}) {
+    const RunResult r = run(render + opt);
+    EXPECT_EQ(r.code, 2) << opt;
+    const std::string name = std::string(opt).substr(0, std::string(opt).find(' '));
+    EXPECT_EQ(r.out.rfind(name + ": Value ", 0), 0u) << opt << ": " << r.out;
+  }
+  EXPECT_EQ(run(render + "--from nan").out, "--from: Value nan is not a finite number\nRun with --help for more information.\n");
+  EXPECT_FALSE(fs::exists(p("frames")));
+  const RunResult demo = run("demo --speed nan -o " + p("demo"));
+  EXPECT_EQ(demo.code, 2);
+  EXPECT_EQ(demo.out, "--speed: Value nan is not a positive finite number\nRun with --help for more information.\n");
+  EXPECT_FALSE(fs::exists(p("demo")));
+}
+
 // Regression: `evaluate --time-limit inf` ran, wrote "time_limit_s": null into config.json, and the
 // same command could then never resume ("another configuration").
 TEST_F(Robustness, InfiniteEvaluationTimeLimitIsRefusedBeforeAnythingIsWritten) {
