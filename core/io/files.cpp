@@ -40,4 +40,12 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
+void check_writable(const std::string& path) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw OutputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::remove(tmp.c_str());
+}
+
 }  // namespace aeos

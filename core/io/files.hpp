@@ -12,4 +12,9 @@ std::string read_text_file(const std::string& path);
 /// path on any failure, after removing the temporary file.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// Throws OutputError naming path ("cannot write (...)", as write_file_atomic would) unless a file
+/// can be created beside it. For commands that write only after long work (`aeos train`), so a
+/// read-only or missing folder is reported before the work, not after it.
+void check_writable(const std::string& path);
+
 }  // namespace aeos

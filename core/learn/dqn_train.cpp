@@ -390,6 +390,7 @@ std::string loss_csv(const std::vector<EpisodeLog>& log) {
 
 TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const EpisodeLog&)>& on_episode) {
   if (auto e = find_error_in_train_config(c)) throw InputError(*e);
+  check_writable(c.output);  // before hours of training, not after
   // Two or more threads overlap the target forward with the online one (update()); every op runs
   // on one thread either way, which measured fastest for these small matrices.
   learn::set_compute_threads(1);

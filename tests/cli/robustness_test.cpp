@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 using aeos::testing::RunResult;
 
 RunResult run(const std::string& args, const std::string& env = "") { return aeos::testing::run_aeos(args, env); }
+bool run_shell_ok(const std::string& cmd) { return aeos::testing::run_shell(cmd).code == 0; }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -97,6 +98,44 @@ TEST_F(Robustness, NanInRenderAndDemoOptionsIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(demo.code, 2);
   EXPECT_EQ(demo.out, "--speed: Value nan is not a positive finite number\nRun with --help for more information.\n");
   EXPECT_FALSE(fs::exists(p("demo")));
+}
+
+// A read-only folder. Root writes through chmod, so as root the commands run as nobody
+// (setpriv, util-linux); as anyone else they run as themselves.
+TEST_F(Robustness, ReadOnlyFolderIsRefusedAndItsFilesAreKept) {
+  std::string as_user;
+  if (::geteuid() == 0) {
+    if (!run_shell_ok("command -v setpriv")) GTEST_SKIP() << "root without setpriv";
+    as_user = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+    // A checkout under a private home folder is out of nobody's reach: nothing to test then.
+    if (!run_shell_ok(as_user + " " + std::string(AEOS_BINARY) + " --version"))
+      GTEST_SKIP() << "nobody cannot run " << AEOS_BINARY;
+  }
+  const fs::path ro = dir / "ro";
+  fs::create_directories(ro);
+  std::ofstream(ro / "old.json") << "old";
+  fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                          fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const RunResult gen = run("generate --n 5 -o " + (ro / "old.json").string(), as_user);
+  EXPECT_EQ(gen.code, 2) << gen.out;
+  EXPECT_EQ(gen.out, "aeos: error: " + (ro / "old.json").string() + ": cannot write (Permission denied)\n");
+  const RunResult ev = run("evaluate --cases 1 --sizes 5 --instances 1 --algos greedy -o " + (ro / "ev").string(), as_user);
+  EXPECT_EQ(ev.code, 2) << ev.out;
+  EXPECT_NE(ev.out.find("Permission denied"), std::string::npos) << ev.out;
+  const RunResult demo = run("demo --n 5 --no-video -o " + (ro / "demo").string(), as_user);
+  EXPECT_EQ(demo.code, 2) << demo.out;
+  EXPECT_NE(demo.out.find("Permission denied"), std::string::npos) << demo.out;
+  // train checks before it trains (it used to fail at the end, on the model file).
+  const RunResult train = run("train --n 8 --episodes 2000 -o " + (ro / "m.pt").string(), as_user);
+  EXPECT_EQ(train.code, 2) << train.out;
+  EXPECT_NE(train.out.find("aeos: error: " + (ro / "m.pt").string() + ": cannot write (Permission denied)"),
+            std::string::npos) << train.out;
+  EXPECT_EQ(train.out.find("episodes  "), std::string::npos) << train.out;  // no progress: nothing trained
+  EXPECT_EQ(slurp(ro / "old.json"), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(ro), fs::directory_iterator{}), 1);
+  fs::permissions(ro, fs::perms::owner_all);
 }
 
 // Regression: `evaluate --time-limit inf` ran, wrote "time_limit_s": null into config.json, and the
