@@ -230,6 +230,34 @@ TEST_F(Robustness, FullDiskLeavesNoPartialFileAndKeepsTheOldOne) {
   EXPECT_EQ(files(), 1u);  // no i.json.tmp.<pid> left
 }
 
+// A real full file system: a 64 KiB tmpfs (needs mount rights, so root in a VM or container that
+// allows it; skipped elsewhere, where the ulimit test above stands in).
+TEST_F(Robustness, RealFullFileSystemLeavesNoPartialFileAndKeepsTheOldOne) {
+  const fs::path small = dir / "small";
+  fs::create_directories(small);
+  if (!run_shell_ok("mount -t tmpfs -o size=64k tmpfs " + small.string())) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const RunResult first = run("generate --n 2 -o " + (small / "i.json").string());  // no ASSERT: umount below
+  const std::string before = slurp(small / "i.json");
+  const RunResult gen = run("generate --n 300 -o " + (small / "i.json").string());
+  const RunResult sch = run("schedule " + (small / "i.json").string() + " --algo greedy --csv " +
+                            (small / "s.csv").string() + " -o " + (small / "s.json").string());
+  std::ofstream(small / "fill") << std::string(60 * 1024, 'x');  // leave less than the schedule needs
+  const RunResult full = run("schedule " + (small / "i.json").string() + " --algo greedy -o " + (small / "s2.json").string());
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(small)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  const std::string kept = slurp(small / "i.json");
+  run_shell_ok("umount " + small.string());
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_EQ(gen.code, 2) << gen.out;
+  EXPECT_EQ(gen.out, "aeos: error: " + (small / "i.json").string() + ": write failed (No space left on device)\n");
+  EXPECT_EQ(kept, before);
+  EXPECT_EQ(sch.code, 0) << sch.out;  // the small instance still schedules into the space left
+  EXPECT_EQ(full.code, 2) << full.out;
+  EXPECT_NE(full.out.find("s2.json: write failed (No space left on device)"), std::string::npos) << full.out;
+  EXPECT_EQ(names, (std::vector<std::string>{"fill", "i.json", "s.csv", "s.json"}));  // no temporary left
+}
+
 TEST_F(Robustness, OutputPathThatIsAFolderIsRefused) {
   fs::create_directories(dir / "out.json");
   const RunResult r = run("generate --n 3 -o " + p("out.json"));
