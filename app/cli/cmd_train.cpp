@@ -86,7 +86,7 @@ Runner add_train(CLI::App& app) {
     ProgressBar bar(c->episodes, "episodes");
     bool first = true;
     const TrainSummary s = train_dqn(*c, [&](const EpisodeLog& e) {
-      if (first && e.episode > 1) bar.advance(e.episode - 1);  // resumed: the earlier episodes are done
+      if (first && e.episode > 1) bar.resume_from(e.episode - 1);  // resumed: the earlier episodes are done
       first = false;
       char note[128];
       std::snprintf(note, sizeof note, "eps %.3f  loss %.5f  return %.2f", e.epsilon, e.mean_loss, e.episode_return);

@@ -12,6 +12,10 @@ class ProgressBar {
  public:
   ProgressBar(long total, std::string what) : total_(total), what_(std::move(what)), tty_(::isatty(2)) {}
 
+  /// Marks the first `n` items as done by an earlier run (a resume): shown, but not counted in the
+  /// rate, which would otherwise read thousands a second and an ETA of a second.
+  void resume_from(long n) { done_ = base_ = n; }
+
   /// Marks `n` more items done; `note` is appended to the line (e.g. the current loss).
   void advance(long n = 1, const std::string& note = "") {
     done_ += n;
@@ -20,7 +24,7 @@ class ProgressBar {
     if (!tty_ && decile == last_decile_ && done_ != total_) return;
     last_decile_ = decile;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = el > 0 ? static_cast<double>(done_) / el : 0.0;
+    const double rate = el > 0 ? static_cast<double>(done_ - base_) / el : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
     constexpr int kWidth = 30;
     const int fill = static_cast<int>(frac * kWidth);
@@ -34,7 +38,7 @@ class ProgressBar {
   }
 
  private:
-  long total_, done_ = 0;
+  long total_, done_ = 0, base_ = 0;
   std::string what_;
   bool tty_;
   int last_decile_ = -1;
