@@ -21,10 +21,19 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+namespace {
+// The temporary sibling both writers use, opened for writing; "cannot write" names path otherwise.
+std::FILE* open_temp_beside(const std::string& path, std::string* tmp) {
+  *tmp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp->c_str(), "wb");
   if (!f) throw OutputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  return f;
+}
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  std::string tmp;
+  std::FILE* f = open_temp_beside(path, &tmp);
   const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const int saved_errno = errno;
@@ -41,10 +50,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 }
 
 void check_writable(const std::string& path) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw OutputError(path + ": cannot write (" + std::strerror(errno) + ")");
-  std::fclose(f);
+  std::string tmp;
+  std::fclose(open_temp_beside(path, &tmp));
   std::remove(tmp.c_str());
 }
 
