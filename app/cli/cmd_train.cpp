@@ -61,7 +61,7 @@ Runner add_train(CLI::App& app) {
   sub->add_option("--episodes", c->episodes, "Training episodes (Table II: 5000)")->default_val(5000);
   sub->add_option("--preset", c->preset, "paper (Table II, the paper's features)")->default_val("paper");
   sub->add_option("--seed", c->seed, "Seed of the network, the instances and the exploration")->default_val(1)->check(seed_validator());
-  sub->add_option("--threads", c->threads, "1: serial; 2: the Q-target forward runs beside the online one (same numbers, faster on 2 cores)")->default_val(1);
+  sub->add_option("--threads", c->threads, "1: serial; 2: the two halves of each minibatch run side by side (same numbers, faster on 2 cores)")->default_val(1);
   sub->add_option("--case", c->scenario_case, "Scenario of the training instances (paper: 1)")->default_val(1);
   sub->add_option("--batch", c->batch_size, "Minibatch size (Table II: 64)")->default_val(64);
   sub->add_option("--lr", c->learning_rate, "Learning rate (Table II: 5e-5)")->default_val(5e-5);

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/schedule/environment.hpp"
 
@@ -29,16 +30,29 @@ int position_of(const StateView& s, int v) {
 void fill_bias_rows(const StateView& s, int64_t n, int64_t r0, int64_t r1, float* out) {
   const auto m = static_cast<int64_t>(s.available.size());
   std::fill(out, out + (r1 - r0) * n, kMasked);
+  // The available set as a bitset and each node's tensor position: a row is then the successor
+  // words ANDed with it, visited bit by bit, instead of m single-bit tests (that loop was 9 % of
+  // an N = 80 training, measured with perf).
+  const int nodes = s.graph->size();
+  Bitset avail(nodes);
+  std::vector<int32_t> pos(static_cast<size_t>(nodes), 0);
+  for (int64_t k = 0; k < m; ++k) {
+    const int v = s.available[static_cast<size_t>(k)];
+    avail.set(v);
+    pos[static_cast<size_t>(v)] = static_cast<int32_t>(k + 1);
+  }
+  const auto& aw = avail.words();
   for (int64_t i = r0; i < r1; ++i) {
     float* row = out + (i - r0) * n;
     row[i] = 0.0f;
     if (i == 0) {
       std::fill(row + 1, row + 1 + m, 0.0f);  // last -> every available node
     } else if (i <= m) {
-      const Bitset& succ = s.graph->successors(s.available[static_cast<size_t>(i - 1)]);
       // Node indices follow targets, not time, so a successor may sit on either side.
-      for (int64_t j = 1; j <= m; ++j)
-        if (j != i && succ.test(s.available[static_cast<size_t>(j - 1)])) row[j] = 0.0f;
+      const auto& sw = s.graph->successors(s.available[static_cast<size_t>(i - 1)]).words();
+      for (size_t w = 0; w < aw.size(); ++w)
+        for (uint64_t x = aw[w] & sw[w]; x; x &= x - 1)
+          row[pos[w * 64 + static_cast<size_t>(__builtin_ctzll(x))]] = 0.0f;
     }  // padding attends only to itself
   }
 }

@@ -18,7 +18,7 @@ struct TrainConfig {
   int episodes = 5000;             ///< Table II
   std::string preset = "paper";
   uint64_t seed = 1;               ///< network init, instances (seed 2^32 + episode) and exploration
-  int threads = 1;                 ///< 1: serial; 2+: Q-target forward beside the online one (docs/model.md, "Learning")
+  int threads = 1;                 ///< 1: serial; 2+: the two halves of each minibatch side by side (docs/model.md, "Learning")
   int scenario_case = 1;           ///< training conditions: case 1 (Sec. VI)
   double epsilon0 = 1.0, epsilon_decay = 0.999, epsilon_min = 0.01;  ///< Table II
   double gamma = 0.999;            ///< Table II

@@ -158,9 +158,63 @@ struct Trainer {
     memory_pos = (memory_pos + 1) % static_cast<size_t>(c.replay_capacity);
   }
 
-  // One minibatch update. The sampled states are sorted by size and run in a few padded chunks
-  // (kChunk states each) so a handful of large start states do not pad all 64 to their size;
-  // the loss is still the mean over the whole minibatch.
+  // One minibatch update. The 64 sampled transitions are sorted by state size and dealt
+  // alternately into two halves of equal work. Each half computes its Q targets (no gradient),
+  // its online Q values in padded chunks of kChunk states (so a handful of large start states do
+  // not pad all of them to their size) and the gradient of its share of the loss,
+  // sum (Q - target)^2 / 64, with autograd::grad: nothing is accumulated into the weights' .grad
+  // while the other half runs. The two gradients are then added in a fixed order and Adam steps
+  // once, so the update is the MSE over the whole minibatch, and one thread (halves in turn) and
+  // two (halves side by side) give the same numbers.
+  struct Half {
+    std::vector<size_t> idx;  // minibatch slots, in increasing state size
+    std::vector<torch::Tensor> grads;
+    double loss = 0.0;
+  };
+
+  // Padded chunks of kChunk states from `idx` (indices into `states`), in order.
+  template <class Fn>
+  void for_chunks(const std::vector<StateView>& states, const std::vector<size_t>& idx, Fn&& fn) const {
+    for (size_t lo = 0; lo < idx.size(); lo += kChunk) {
+      const size_t hi = std::min(idx.size(), lo + kChunk);
+      std::vector<const StateView*> part;
+      for (size_t i = lo; i < hi; ++i) part.push_back(&states[idx[i]]);
+      fn(learn::make_batch(part, features), lo, hi);
+    }
+  }
+
+  void run_half(Half& h, const std::vector<StateView>& s, const std::vector<StateView>& sn,
+                const std::vector<int64_t>& pos, const std::vector<char>& has_next, std::vector<float>& target) {
+    if (h.idx.empty()) return;  // a minibatch of one
+    {  // targets r + gamma max_a' Q(s', a') read the current weights and need no gradient
+      torch::NoGradGuard no_grad;
+      std::vector<size_t> next;
+      for (size_t k : h.idx)
+        if (has_next[k]) next.push_back(k);
+      std::stable_sort(next.begin(), next.end(),
+                       [&](size_t a, size_t z) { return sn[a].available.size() < sn[z].available.size(); });
+      for_chunks(sn, next, [&](const Batch& nb, size_t lo, size_t hi) {
+        const torch::Tensor qmax =
+            net->forward(nb.x, nb.bias).masked_fill(nb.actions.logical_not(), -1e30f).amax(1).contiguous();
+        const float* q = qmax.data_ptr<float>();
+        for (size_t i = lo; i < hi; ++i) target[next[i]] += static_cast<float>(c.gamma) * q[i - lo];
+      });
+    }
+    std::vector<torch::Tensor> q_parts;
+    for_chunks(s, h.idx, [&](const Batch& sb, size_t lo, size_t hi) {
+      std::vector<int64_t> part_pos;
+      for (size_t i = lo; i < hi; ++i) part_pos.push_back(pos[h.idx[i]]);
+      const torch::Tensor q = net->forward(sb.x, sb.bias);
+      q_parts.push_back(q.gather(1, torch::tensor(part_pos, torch::kInt64).unsqueeze(1)).squeeze(1));
+    });
+    std::vector<float> tgt;
+    for (size_t k : h.idx) tgt.push_back(target[k]);
+    const torch::Tensor t = torch::from_blob(tgt.data(), {static_cast<int64_t>(tgt.size())}, torch::kFloat32);
+    const torch::Tensor loss = (torch::cat(q_parts) - t).pow(2).sum() / static_cast<double>(c.batch_size);
+    h.grads = torch::autograd::grad({loss}, net->parameters());
+    h.loss = loss.item<double>();
+  }
+
   double update() {
     const auto b = static_cast<size_t>(c.batch_size);
     std::vector<StateView> s(b), sn(b);
@@ -175,61 +229,30 @@ struct Trainer {
       sn[k] = next_state_of(t);
       has_next[k] = !t.done && !sn[k].available.empty();
     }
-    auto by_size = [](const std::vector<StateView>& v, std::vector<size_t> idx) {
-      std::stable_sort(idx.begin(), idx.end(),
-                       [&](size_t a, size_t z) { return v[a].available.size() < v[z].available.size(); });
-      return idx;
-    };
-    // Targets r + gamma max_a' Q(s', a') need no gradient and read the same weights as the online
-    // forward below, so with two threads they run beside it (each op stays single-threaded; the
-    // arithmetic and its order are the same, so results are identical to the serial run).
-    auto compute_targets = [&] {
-      torch::NoGradGuard no_grad;
-      std::vector<size_t> idx;
-      for (size_t k = 0; k < b; ++k)
-        if (has_next[k]) idx.push_back(k);
-      idx = by_size(sn, idx);
-      for (size_t lo = 0; lo < idx.size(); lo += kChunk) {
-        const size_t hi = std::min(idx.size(), lo + kChunk);
-        std::vector<const StateView*> part;
-        for (size_t i = lo; i < hi; ++i) part.push_back(&sn[idx[i]]);
-        const Batch nb = learn::make_batch(part, features);
-        const torch::Tensor qmax =
-            net->forward(nb.x, nb.bias).masked_fill(nb.actions.logical_not(), -1e30f).amax(1).contiguous();
-        const float* q = qmax.data_ptr<float>();
-        for (size_t i = lo; i < hi; ++i) target[idx[i]] += static_cast<float>(c.gamma) * q[i - lo];
-      }
-    };
-    std::future<void> targets_done;
-    if (c.threads >= 2) targets_done = std::async(std::launch::async, compute_targets);
-    else compute_targets();
-    std::vector<size_t> all(b);
-    for (size_t k = 0; k < b; ++k) all[k] = k;
-    const std::vector<size_t> order = by_size(s, all);
-    std::vector<torch::Tensor> q_parts;
-    for (size_t lo = 0; lo < b; lo += kChunk) {
-      const size_t hi = std::min(b, lo + kChunk);
-      std::vector<const StateView*> part;
-      std::vector<int64_t> part_pos;
-      for (size_t i = lo; i < hi; ++i) {
-        part.push_back(&s[order[i]]);
-        part_pos.push_back(pos[order[i]]);
-      }
-      const Batch sb = learn::make_batch(part, features);
-      const torch::Tensor q = net->forward(sb.x, sb.bias);
-      q_parts.push_back(q.gather(1, torch::tensor(part_pos, torch::kInt64).unsqueeze(1)).squeeze(1));
+    std::vector<size_t> order(b);
+    for (size_t k = 0; k < b; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t z) { return s[a].available.size() < s[z].available.size(); });
+    Half half[2];
+    for (size_t i = 0; i < b; ++i) half[i % 2].idx.push_back(order[i]);
+    auto run = [&](Half& h) { run_half(h, s, sn, pos, has_next, target); };
+    if (c.threads >= 2) {
+      std::future<void> other = std::async(std::launch::async, run, std::ref(half[1]));
+      run(half[0]);
+      other.get();
+    } else {
+      run(half[0]);
+      run(half[1]);
     }
-    if (targets_done.valid()) targets_done.get();
-    std::vector<float> target_ordered;
-    for (size_t i = 0; i < b; ++i) target_ordered.push_back(target[order[i]]);
-    const torch::Tensor q_sa = torch::cat(q_parts);
-    const torch::Tensor tgt = torch::from_blob(target_ordered.data(), {static_cast<int64_t>(b)}, torch::kFloat32);
-    const torch::Tensor loss = torch::mse_loss(q_sa, tgt);
-    opt->zero_grad();
-    loss.backward();
+    const auto params = net->parameters();
+    for (size_t p = 0; p < params.size(); ++p) {
+      torch::Tensor g = half[0].grads[p];
+      if (!half[1].idx.empty()) g = g + half[1].grads[p];
+      params[p].mutable_grad() = g;
+    }
     opt->step();
     ++updates;
-    return loss.item<double>();
+    return half[0].loss + half[1].loss;
   }
 
   EpisodeLog run_episode(double wall_start_s, std::chrono::steady_clock::time_point t0) {
@@ -391,7 +414,7 @@ std::string loss_csv(const std::vector<EpisodeLog>& log) {
 TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const EpisodeLog&)>& on_episode) {
   if (auto e = find_error_in_train_config(c)) throw InputError(*e);
   check_writable(c.output);  // before hours of training, not after
-  // Two or more threads overlap the target forward with the online one (update()); every op runs
+  // Two or more threads run the two halves of each minibatch side by side (update()); every op runs
   // on one thread either way, which measured fastest for these small matrices.
   learn::set_compute_threads(1);
   keep_tensor_buffers_on_heap();
