@@ -20,6 +20,7 @@ add_library(aeos_core STATIC
   scenario/instance_stats.cpp
   io/files.cpp
   learn/model_meta.cpp   # torch-free: model metadata and the manifest (fuzzed)
+  learn/train_config.cpp # torch-free: training settings' ranges (CLI and model files)
   schedule/graph.cpp
   schedule/environment.cpp
   schedule/check.cpp

@@ -46,7 +46,7 @@ void write_training_charts(const std::string& model) {
   lc.series.push_back({"per episode", ep, loss});
   lc.series.push_back({"100-episode mean", ep, running_mean(loss)});
   render::write_chart_png(model + ".loss.png", lc);
-  render::LineChart rc{"Episode return (profit, -0.1 per spoiled image)", "episode", "return", {}, false};
+  render::LineChart rc{"Episode return (profit, plus the penalty of each spoiled image)", "episode", "return", {}, false};
   rc.series.push_back({"per episode", ep, ret});
   rc.series.push_back({"100-episode mean", ep, running_mean(ret)});
   render::write_chart_png(model + ".return.png", rc);

@@ -11,21 +11,28 @@
 
 namespace aeos {
 
-/// Training settings. Defaults are the paper's ("paper" preset, Table II); the few the paper
-/// leaves open are documented in docs/model.md, "Learning".
-struct TrainConfig {
-  int n = 40;                      ///< targets per training instance
-  int episodes = 5000;             ///< Table II
-  std::string preset = "paper";
-  uint64_t seed = 1;               ///< network init, instances (seed 2^32 + episode) and exploration
-  int threads = 1;                 ///< 1: serial; 2+: the two halves of each minibatch side by side (docs/model.md, "Learning")
+/// The learning settings a model's numbers depend on, beyond its architecture and preset. Defaults
+/// are the paper's (Table II) and ours where it gives none (docs/model.md, "Learning"); every model
+/// file records them, so a model trained with another penalty or learning rate says so.
+struct TrainSettings {
   int scenario_case = 1;           ///< training conditions: case 1 (Sec. VI)
   double epsilon0 = 1.0, epsilon_decay = 0.999, epsilon_min = 0.01;  ///< Table II
   double gamma = 0.999;            ///< Table II
   double learning_rate = 5e-5;     ///< Table II (Adam)
   int batch_size = 64;             ///< Table II
   int replay_capacity = 20000;     ///< transitions kept (the paper gives no size)
-  double penalty = -0.1;           ///< reward of an action with profit 0
+  double penalty = -0.1;           ///< reward of an action with profit 0 (the paper gives none)
+  bool operator==(const TrainSettings&) const = default;
+};
+
+/// Training settings. Defaults are the paper's ("paper" preset, Table II); the few the paper
+/// leaves open are documented in docs/model.md, "Learning".
+struct TrainConfig : TrainSettings {
+  int n = 40;                      ///< targets per training instance
+  int episodes = 5000;             ///< Table II
+  std::string preset = "paper";
+  uint64_t seed = 1;               ///< network init, instances (seed 2^32 + episode) and exploration
+  int threads = 1;                 ///< 1: serial; 2+: the two halves of each minibatch side by side (docs/model.md, "Learning")
   int hidden = 32, heads = 1;      ///< GAT width per head and head count
   int checkpoint_every = 100;      ///< episodes between checkpoints
   std::string output;              ///< model file; the checkpoint is output + ".ckpt"
@@ -68,6 +75,7 @@ struct DqnModelInfo {
   int features = 0, hidden = 0, heads = 0;
   int train_n = 0, train_episodes = 0;
   uint64_t train_seed = 0;
+  TrainSettings settings;     ///< as trained (a file records every one of them)
   double train_wall_s = 0.0, final_loss = 0.0;
   std::string commit;
   bool operator==(const DqnModelInfo&) const = default;

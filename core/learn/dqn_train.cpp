@@ -35,29 +35,6 @@
 
 namespace aeos {
 
-std::optional<std::string> find_error_in_train_config(const TrainConfig& c) {
-  if (c.n < 2 || c.n > 1000) return "--n: " + std::to_string(c.n) + " is outside [2, 1000]";
-  if (c.episodes < 1) return "--episodes: must be at least 1";
-  if (!learn::is_known_preset(c.preset)) return "--preset: unknown preset '" + c.preset + "' (known: paper)";
-  if (c.seed >= (uint64_t{1} << 30)) return "--seed: must be below 2^30 (training seeds stay below 2^62)";
-  if (c.threads < 1 || c.threads > 256) return "--threads: must be in [1, 256]";
-  if (c.scenario_case < 1 || c.scenario_case > 4) return "--case: must be 1..4";
-  if (!(c.epsilon0 >= 0 && c.epsilon0 <= 1 && c.epsilon_min >= 0 && c.epsilon_min <= 1 && c.epsilon_decay > 0 &&
-        c.epsilon_decay <= 1))
-    return "epsilon settings must lie in [0, 1]";
-  if (!(c.gamma >= 0 && c.gamma <= 1)) return "--gamma: must lie in [0, 1]";
-  if (!(c.learning_rate > 0)) return "--lr: must be positive";
-  if (c.batch_size < 1 || c.batch_size > 4096) return "--batch: must be in [1, 4096]";
-  if (c.replay_capacity < c.batch_size) return "--replay: must hold at least one batch";
-  if (c.hidden < 1 || c.heads < 1) return "hidden width and heads must be positive";
-  if (!(c.penalty >= -10.0 && c.penalty <= 0.0)) return "--penalty: must lie in [-10, 0]";
-  if (c.checkpoint_every < 1) return "--checkpoint-every: must be at least 1";
-  if (c.output.empty()) return "-o: an output model file is required";
-  return std::nullopt;
-}
-
-uint64_t training_seed(uint64_t seed, int episode) { return (seed << 32) + static_cast<uint64_t>(episode); }
-
 namespace {
 
 using learn::Batch;
@@ -457,6 +434,7 @@ TrainSummary train_dqn(const TrainConfig& c, const std::function<void(const Epis
   info.train_n = c.n;
   info.train_episodes = tr.episode;
   info.train_seed = c.seed;
+  info.settings = c;
   info.train_wall_s = sum.total_wall_s;
   info.final_loss = sum.final_loss;
   info.commit = AEOS_GIT_COMMIT;

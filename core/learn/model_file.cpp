@@ -12,7 +12,7 @@ bool is_known_preset(const std::string& preset) { return preset_feature_count(pr
 
 FeatureSet preset_features(const std::string& preset) {
   if (preset == "paper") return FeatureSet::kPaper;
-  throw InputError("unknown preset '" + preset + "' (known: paper)");
+  throw InputError(unknown_preset_message(preset));
 }
 
 void save_model(const std::string& path, QNetwork& net, const DqnModelInfo& info) {

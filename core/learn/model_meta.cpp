@@ -12,7 +12,7 @@ namespace {
 void read_architecture(JsonObjectReader& r, DqnModelInfo& m) {
   m.preset = r.string("preset");
   const int expected = preset_feature_count(m.preset);
-  if (expected == 0) r.fail("preset", "unknown preset '" + m.preset + "' (known: paper)");
+  if (expected == 0) r.fail("preset", unknown_preset_message(m.preset));
   m.features = static_cast<int>(r.integer("features", 1, 1024));
   if (m.features != expected)
     r.fail("features", std::to_string(m.features) + " node features, but preset '" + m.preset + "' uses " +
@@ -21,11 +21,36 @@ void read_architecture(JsonObjectReader& r, DqnModelInfo& m) {
   m.heads = static_cast<int>(r.integer("heads", 1, 64));
 }
 
+Json settings_to_json(const TrainSettings& s) {
+  return {{"case", s.scenario_case}, {"epsilon0", s.epsilon0}, {"epsilon_decay", s.epsilon_decay},
+          {"epsilon_min", s.epsilon_min}, {"gamma", s.gamma}, {"lr", s.learning_rate},
+          {"batch", s.batch_size}, {"replay", s.replay_capacity}, {"penalty", s.penalty}};
+}
+
+// The same ranges `aeos train` enforces (find_error_in_train_settings), reported at the key.
+TrainSettings read_settings(JsonObjectReader& r) {
+  TrainSettings s;
+  s.scenario_case = static_cast<int>(r.integer("case", -1000000, 1000000));
+  s.epsilon0 = r.number("epsilon0");
+  s.epsilon_decay = r.number("epsilon_decay");
+  s.epsilon_min = r.number("epsilon_min");
+  s.gamma = r.number("gamma");
+  s.learning_rate = r.number("lr");
+  s.batch_size = static_cast<int>(r.integer("batch", -1000000, 1000000));
+  s.replay_capacity = static_cast<int>(r.integer("replay", -1000000000, 1000000000));
+  s.penalty = r.number("penalty");
+  if (auto e = find_error_in_train_settings(s)) r.fail(e->key, e->message);
+  r.finish();
+  return s;
+}
+
 // The training facts; the manifest names two of them differently ("train_n", "episodes").
 void read_training(JsonObjectReader& r, DqnModelInfo& m, const char* n_key) {
   m.train_n = static_cast<int>(r.integer(n_key, 1, 100000));
   m.train_episodes = static_cast<int>(r.integer("episodes", 0, 100000000));
   m.train_seed = r.unsigned_integer("seed");
+  JsonObjectReader settings = r.object("settings");
+  m.settings = read_settings(settings);
   m.train_wall_s = r.number("wall_s");
   if (m.train_wall_s < 0.0) r.fail("wall_s", "a wall time cannot be negative");
   m.final_loss = r.number("final_loss");
@@ -37,6 +62,10 @@ void read_training(JsonObjectReader& r, DqnModelInfo& m, const char* n_key) {
 
 int preset_feature_count(const std::string& preset) { return preset == "paper" ? 3 : 0; }
 
+std::string unknown_preset_message(const std::string& preset) {
+  return "unknown preset '" + preset + "' (known: paper)";
+}
+
 Json model_meta_to_json(const DqnModelInfo& i) {
   return {{"format", kModelFormat},
           {"preset", i.preset},
@@ -47,6 +76,7 @@ Json model_meta_to_json(const DqnModelInfo& i) {
            {{"n", i.train_n},
             {"episodes", i.train_episodes},
             {"seed", i.train_seed},
+            {"settings", settings_to_json(i.settings)},
             {"wall_s", i.train_wall_s},
             {"final_loss", i.final_loss},
             {"commit", i.commit}}}};
@@ -79,6 +109,7 @@ Json manifest_to_json(const std::vector<ManifestEntry>& models) {
                     {"train_n", i.train_n},
                     {"episodes", i.train_episodes},
                     {"seed", i.train_seed},
+                    {"settings", settings_to_json(i.settings)},
                     {"wall_s", i.train_wall_s},
                     {"final_loss", i.final_loss},
                     {"commit", i.commit}});

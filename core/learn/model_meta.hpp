@@ -2,6 +2,7 @@
 // (assets/models/manifest.json), as JSON. Torch-free on purpose: aeos_core builds it, so the
 // libFuzzer target (tests/fuzz/fuzz_model_meta.cpp) and `aeos models --check` need no LibTorch.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,11 +11,21 @@
 
 namespace aeos {
 
-inline constexpr const char* kModelFormat = "aeos-dqn/1";
-inline constexpr const char* kManifestFormat = "aeos-models/1";
+// Version 2 records the training settings (TrainSettings); version-1 files did not, and are refused.
+inline constexpr const char* kModelFormat = "aeos-dqn/2";
+inline constexpr const char* kManifestFormat = "aeos-models/2";
 
 /// Node features of a preset, or 0 for a preset this build does not know.
 int preset_feature_count(const std::string& preset);
+/// "unknown preset 'x' (known: paper)": the one wording for the CLI, model files and the manifest.
+std::string unknown_preset_message(const std::string& preset);
+
+/// A training setting out of its range: its key (as in model files; the CLI option is "--" + key)
+/// and what is wrong.
+struct SettingError {
+  std::string key, message;
+};
+std::optional<SettingError> find_error_in_train_settings(const TrainSettings& s);
 
 /// The "aeos_meta" record of a model file.
 Json model_meta_to_json(const DqnModelInfo& info);

@@ -285,11 +285,11 @@ TEST_F(Cli, ShippedManifestMatchesTheShippedModelsAndADifferenceIsNamed) {
   const size_t at = text.find("\"final_loss\": ");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, text.find(',', at) - at, "\"final_loss\": 9.5");
-  std::ofstream(dir / "manifest.json") << text.substr(0, text.find("    },")) << "    }\n  ]\n}\n";
+  std::ofstream(dir / "manifest.json") << text.substr(0, text.find("\n    },") + 1) << "    }\n  ]\n}\n";
   const RunResult differ = run("models --check " + (dir / "manifest.json").string());
   EXPECT_EQ(differ.code, 1) << differ.out;
   EXPECT_NE(differ.out.find("dqn-n40.pt: 'final_loss' is 9.5 in the manifest but 0.248"), std::string::npos) << differ.out;
-  std::ofstream(dir / "bad.json") << R"({"format": "aeos-models/1", "models": [{"file": "../x.pt"}]})";
+  std::ofstream(dir / "bad.json") << R"({"format": "aeos-models/2", "models": [{"file": "../x.pt"}]})";
   const RunResult bad = run("models --check " + (dir / "bad.json").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("key 'models[0].file': '../x.pt' is not a plain file name"), std::string::npos) << bad.out;

@@ -267,8 +267,8 @@ TEST_F(Robustness, OutputPathThatIsAFolderIsRefused) {
   EXPECT_TRUE(fs::is_empty(dir / "out.json"));
 }
 
-// Determinism: generate, schedule (every algorithm but the learned one) and evaluate give the same
-// bytes across runs and OMP_NUM_THREADS / --threads 1 and 2. The only field allowed to differ is a
+// Determinism: generate, schedule (every algorithm, the learned one with the shipped model included)
+// and evaluate give the same bytes across runs and OMP_NUM_THREADS / --threads 1 and 2. The only field allowed to differ is a
 // wall-clock time: solver.wall_s in schedule files and time_s in evaluation rows.
 std::string without_wall_time(std::string s) {
   const std::string key = "\"wall_s\": ";
@@ -298,13 +298,13 @@ TEST_F(Robustness, SameCommandAndSeedGiveIdenticalFilesAcrossRunsAndThreadCounts
       const std::string tag = std::string(t) + rep;
       const std::string env = std::string("OMP_NUM_THREADS=") + t;
       ASSERT_EQ(run("generate --scenario " + scen + " --n 60 --seed 11 -o " + p("i" + tag + ".json"), env).code, 0);
-      for (const char* algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
+      for (const char* algo : {"max-resolution", "max-targets", "greedy", "exact", "dqn"}) {
         const RunResult s = run("schedule " + p("i" + tag + ".json") + " --algo " + algo + " -o " +
                                     p(std::string(algo) + tag + ".json") + " --csv " + p(std::string(algo) + tag + ".csv"),
                                 env);
         ASSERT_EQ(s.code, 0) << s.out;
       }
-      const RunResult e = run("evaluate --cases 1,4 --sizes 20 --instances 4 --algos greedy,exact --threads " +
+      const RunResult e = run("evaluate --cases 1,4 --sizes 20 --instances 4 --algos greedy,exact,dqn --threads " +
                                   std::string(t) + " -o " + p("ev" + tag),
                               env);
       ASSERT_EQ(e.code, 0) << e.out;
@@ -314,7 +314,7 @@ TEST_F(Robustness, SameCommandAndSeedGiveIdenticalFilesAcrossRunsAndThreadCounts
   ASSERT_FALSE(inst.empty());
   for (const char* tag : {"1b", "2a", "2b"}) {
     EXPECT_EQ(slurp(p(std::string("i") + tag + ".json")), inst) << tag;
-    for (const char* algo : {"max-resolution", "max-targets", "greedy", "exact"}) {
+    for (const char* algo : {"max-resolution", "max-targets", "greedy", "exact", "dqn"}) {
       const std::string a = std::string(algo);
       EXPECT_EQ(without_wall_time(slurp(p(a + tag + ".json"))), without_wall_time(slurp(p(a + "1a.json"))))
           << a << " " << tag;

@@ -38,6 +38,21 @@ TEST(ModelMeta, RoundTripsAndTheShippedManifestReads) {
   EXPECT_EQ(shipped[0].info.train_n, 40);
 }
 
+TEST(ModelMeta, EveryTrainingSettingIsRecorded) {
+  // A model trained with another penalty (or learning rate, ...) must say so: the "paper" preset
+  // with other settings is not the paper's model (issue 4: never silently mixed).
+  DqnModelInfo i = sample();
+  i.settings.penalty = -1.0, i.settings.learning_rate = 1e-3, i.settings.scenario_case = 3;
+  i.settings.batch_size = 32, i.settings.replay_capacity = 500, i.settings.gamma = 0.9;
+  i.settings.epsilon0 = 0.5, i.settings.epsilon_decay = 0.99, i.settings.epsilon_min = 0.05;
+  const Json j = model_meta_to_json(i);
+  EXPECT_EQ(j["train"]["settings"]["penalty"], -1.0);
+  EXPECT_EQ(j["train"]["settings"]["case"], 3);
+  EXPECT_EQ(model_meta_from_json(j, "m"), i);
+  EXPECT_NE(model_meta_from_json(j, "m"), sample());
+  EXPECT_EQ(manifest_from_json(manifest_to_json({{"a.pt", i}}), "m")[0].info, i);
+}
+
 TEST(ModelMeta, BadRecordsAreRefusedNamingTheKey) {
   auto meta_error = [&](const std::function<void(Json&)>& edit) {
     Json j = model_meta_to_json(sample());
@@ -45,13 +60,20 @@ TEST(ModelMeta, BadRecordsAreRefusedNamingTheKey) {
     return error_of([&] { model_meta_from_json(j, "m.pt (aeos_meta)"); });
   };
   EXPECT_EQ(meta_error([](Json& j) { j["format"] = "aeos-dqn/9"; }),
-            "m.pt (aeos_meta): key 'format': 'aeos-dqn/9' is not a model format this build reads (expected 'aeos-dqn/1')");
+            "m.pt (aeos_meta): key 'format': 'aeos-dqn/9' is not a model format this build reads (expected 'aeos-dqn/2')");
   EXPECT_EQ(meta_error([](Json& j) { j["preset"] = "fancy"; }),
             "m.pt (aeos_meta): key 'preset': unknown preset 'fancy' (known: paper)");
   EXPECT_EQ(meta_error([](Json& j) { j["features"] = 5; }),
             "m.pt (aeos_meta): key 'features': 5 node features, but preset 'paper' uses 3");
   EXPECT_NE(meta_error([](Json& j) { j["train"]["final_loss"] = -1.0; }).find("key 'train.final_loss'"), std::string::npos);
   EXPECT_NE(meta_error([](Json& j) { j["extra"] = 1; }).find("extra"), std::string::npos);
+  EXPECT_EQ(meta_error([](Json& j) { j["train"]["settings"]["penalty"] = 0.5; }),
+            "m.pt (aeos_meta): key 'train.settings.penalty': must lie in [-10, 0]");
+  EXPECT_EQ(meta_error([](Json& j) { j["train"]["settings"]["replay"] = 10; }),
+            "m.pt (aeos_meta): key 'train.settings.replay': must hold at least one batch (and at most 10^8 transitions)");
+  EXPECT_NE(meta_error([](Json& j) { j["train"].erase("settings"); }).find("key 'train.settings'"), std::string::npos);
+  EXPECT_NE(meta_error([](Json& j) { j["train"]["settings"].erase("lr"); }).find("key 'train.settings.lr'"),
+            std::string::npos);
   EXPECT_NE(error_of([] { model_meta_from_json(Json::array(), "m"); }).find("expected a JSON object, got an array"),
             std::string::npos);
 
