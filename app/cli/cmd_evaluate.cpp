@@ -232,12 +232,63 @@ int merge(const fs::path& dir) {
   return 0;
 }
 
+// The paper's Fig. 4: finished evaluations of several models (`--algos dqn,...`, one --model each)
+// side by side. Each folder's dqn rows become a series named after the folder; the other algorithms
+// (exact, for the optimum) come from the first folder. The grids must be the same instances.
+int compare(const std::vector<std::string>& dirs, const fs::path& out) {
+  if (dirs.size() < 2) throw InputError("--compare: give at least two evaluation folders");
+  const EvalConfig first = read_config(dirs[0]);
+  EvalConfig c = first;
+  c.algos.clear();
+  c.model_path.clear();
+  std::vector<EvalRow> all, references;
+  for (const std::string& d : dirs) {
+    const EvalConfig ci = read_config(d);
+    if (ci.cases != first.cases || ci.sizes != first.sizes || ci.instances != first.instances ||
+        ci.time_limit_s != first.time_limit_s || ci.slew_power_w != first.slew_power_w)
+      throw InputError((fs::path(d) / "config.json").string() + ": its grid (cases, sizes, instances, time limit, "
+                       "slew power) differs from that of " + dirs[0]);
+    if (std::find(ci.algos.begin(), ci.algos.end(), "dqn") == ci.algos.end())
+      throw InputError((fs::path(d) / "config.json").string() + ": this evaluation has no dqn rows to compare");
+    const fs::path norm = fs::path(d).lexically_normal();
+    const std::string label = (norm.has_filename() ? norm : norm.parent_path()).filename().string();
+    if (std::find(c.algos.begin(), c.algos.end(), label) != c.algos.end())
+      throw InputError("--compare: two folders are named '" + label + "'; the series are named after them");
+    std::set<TaskKey> done;
+    const std::vector<EvalRow> rows = complete_rows(read_eval_csv((fs::path(d) / "results.csv").string()), ci, &done);
+    if (done.size() != evaluation_tasks(ci).size())
+      throw InputError(d + ": " + std::to_string(evaluation_tasks(ci).size() - done.size()) +
+                       " instances are unfinished; run that evaluation again (it resumes)");
+    for (EvalRow r : rows) {
+      if (r.algo == "dqn") {
+        r.algo = label;
+        all.push_back(r);
+      } else if (&d == &dirs[0]) {
+        references.push_back(r);
+      }
+    }
+    c.algos.push_back(label);
+  }
+  for (const std::string& a : first.algos)
+    if (a != "dqn") c.algos.push_back(a);
+  all.insert(all.end(), references.begin(), references.end());
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw OutputError(out.string() + ": cannot create the output folder (" + ec.message() + ")");
+  write_file_atomic((out / "results.csv").string(), rows_text(all));
+  write_file_atomic((out / "summary.md").string(), eval_summary_markdown(all, c, 0.0));
+  write_charts(out, all, c);
+  std::printf("compared %zu models -> %s, %s\n", dirs.size(), (out / "results.csv").c_str(), (out / "summary.md").c_str());
+  return 0;
+}
+
 }  // namespace
 
 Runner add_evaluate(CLI::App& app) {
   struct Options {
     EvalConfig config;
     std::string output, shard;
+    std::vector<std::string> compare;
     bool merge = false;
     int threads = 0;
   };
@@ -253,9 +304,15 @@ Runner add_evaluate(CLI::App& app) {
   sub->add_option("--model", opt->config.model_path, "dqn: model file (default: the shipped N = 40 model)");
   sub->add_option("-o,--output", opt->output, "Results folder")->required();
   sub->add_option("--shard", opt->shard, "Run only slice K of M (K/M, 1-based), e.g. a job array's task");
-  sub->add_flag("--merge", opt->merge, "Join the shard files of the folder into results.csv and summary.md");
+  auto* merge_flag = sub->add_flag("--merge", opt->merge, "Join the shard files of the folder into results.csv and summary.md");
   sub->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 256));
+  sub->add_option("--compare", opt->compare,
+                  "Finished evaluation folders of dqn with different models: their dqn rows side by side (the "
+                  "paper's Fig. 4), named after the folders, into -o")
+      ->delimiter(',')
+      ->excludes(merge_flag);
   return [opt] {
+    if (!opt->compare.empty()) return compare(opt->compare, opt->output);
     if (opt->merge) return merge(opt->output);
     if (auto e = find_error_in_eval_config(opt->config)) throw InputError(*e);
     int k = 0, m = 0;

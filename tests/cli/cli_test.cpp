@@ -273,6 +273,56 @@ TEST_F(Cli, TrainWritesAModelThatScheduleUsesAndBadModelsAreRefused) {
   EXPECT_EQ(run("train --n 8 --preset fancy -o " + model).code, 2);
 }
 
+TEST_F(Cli, CompareSetsModelsSideBySideAndRefusesOtherGrids) {
+  const std::string models = std::string(AEOS_SOURCE_DIR) + "/assets/models/";
+  const std::string grid = "evaluate --cases 1 --sizes 6,8 --instances 2 --algos dqn,exact ";
+  const fs::path a = dir / "dqn-n40", b = dir / "dqn-n60", other = dir / "other", plain = dir / "plain";
+  ASSERT_EQ(run(grid + "--model " + models + "dqn-n40.pt -o " + a.string()).code, 0);
+  ASSERT_EQ(run(grid + "--model " + models + "dqn-n60.pt -o " + b.string()).code, 0);
+  const RunResult c = run("evaluate --compare " + a.string() + "," + b.string() + "/ -o " + (dir / "cmp").string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  // 2 sizes x 2 instances: each model's dqn rows under its folder's name, exact once.
+  const std::string rows = slurp(dir / "cmp" / "results.csv");
+  auto count = [&](const std::string& key) {
+    size_t k = 0;
+    for (size_t at = rows.find(key); at != std::string::npos; at = rows.find(key, at + 1)) ++k;
+    return k;
+  };
+  EXPECT_EQ(count(",dqn-n40,"), 4u);
+  EXPECT_EQ(count(",dqn-n60,"), 4u);
+  EXPECT_EQ(count(",exact,"), 4u);
+  EXPECT_EQ(count(",dqn,"), 0u);
+  EXPECT_NE(slurp(dir / "cmp" / "summary.md").find("| 1 | 8 | dqn-n60 |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "cmp" / "profit-case1.png"));
+  // The dqn-n40 rows are that evaluation's dqn rows, relabelled.
+  std::istringstream own(slurp(a / "results.csv"));
+  int relabelled = 0;
+  for (std::string line; std::getline(own, line);) {
+    const size_t at = line.find(",dqn,");
+    if (at == std::string::npos) continue;
+    EXPECT_NE(rows.find(line.replace(at, 5, ",dqn-n40,")), std::string::npos) << line;
+    ++relabelled;
+  }
+  EXPECT_EQ(relabelled, 4);
+
+  ASSERT_EQ(run("evaluate --cases 1 --sizes 6 --instances 2 --algos dqn,exact -o " + other.string()).code, 0);
+  const RunResult grids = run("evaluate --compare " + a.string() + "," + other.string() + " -o " + (dir / "x").string());
+  EXPECT_EQ(grids.code, 2);
+  EXPECT_NE(grids.out.find("other/config.json: its grid (cases, sizes, instances, time limit, slew power) differs"),
+            std::string::npos) << grids.out;
+  ASSERT_EQ(run("evaluate --cases 1 --sizes 6,8 --instances 2 --algos greedy,exact -o " + plain.string()).code, 0);
+  const RunResult nodqn = run("evaluate --compare " + a.string() + "," + plain.string() + " -o " + (dir / "x").string());
+  EXPECT_EQ(nodqn.code, 2);
+  EXPECT_NE(nodqn.out.find("plain/config.json: this evaluation has no dqn rows to compare"), std::string::npos) << nodqn.out;
+  const RunResult one = run("evaluate --compare " + a.string() + " -o " + (dir / "x").string());
+  EXPECT_EQ(one.code, 2);
+  EXPECT_NE(one.out.find("--compare: give at least two evaluation folders"), std::string::npos) << one.out;
+  const RunResult twice = run("evaluate --compare " + a.string() + "," + a.string() + " -o " + (dir / "x").string());
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.out.find("two folders are named 'dqn-n40'"), std::string::npos) << twice.out;
+  EXPECT_FALSE(fs::exists(dir / "x"));
+}
+
 TEST_F(Cli, ShippedManifestMatchesTheShippedModelsAndADifferenceIsNamed) {
   const std::string models = std::string(AEOS_SOURCE_DIR) + "/assets/models";
   const RunResult ok = run("models --check " + models + "/manifest.json");
