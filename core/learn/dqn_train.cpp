@@ -5,8 +5,8 @@
 //
 // A transition is stored as (episode, last action, available set, action, reward, done); the next
 // state is derived: available' = successors(action) & available minus the action's target (edges
-// are transitive, docs/model.md section 13). The minibatch is one batched forward over the 64 sampled
-// states padded to the largest of them, and one over their next states.
+// are transitive, docs/model.md section 13). The minibatch runs as padded batched forwards over the
+// sampled states and their next states (chunks of states of similar size; see update()).
 #include <torch/torch.h>
 
 #include <malloc.h>
