@@ -89,6 +89,12 @@ int greedy_action(learn::QNetwork& net, const StateView& s, learn::FeatureSet f)
   return s.available[static_cast<size_t>(pos - 1)];
 }
 
+// Orders minibatch slots by state size, so each padded chunk holds states of similar size.
+void sort_by_size(const std::vector<StateView>& states, std::vector<size_t>& idx) {
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](size_t a, size_t z) { return states[a].available.size() < states[z].available.size(); });
+}
+
 // States per padded forward within a minibatch: 8 and 16 measured the same here (within the 10 %
 // run-to-run noise), 64 in one chunk was 35 % slower.
 constexpr size_t kChunk = 8;
@@ -168,8 +174,7 @@ struct Trainer {
       std::vector<size_t> next;
       for (size_t k : h.idx)
         if (has_next[k]) next.push_back(k);
-      std::stable_sort(next.begin(), next.end(),
-                       [&](size_t a, size_t z) { return sn[a].available.size() < sn[z].available.size(); });
+      sort_by_size(sn, next);
       for_chunks(sn, next, [&](const Batch& nb, size_t lo, size_t hi) {
         const torch::Tensor qmax =
             net->forward(nb.x, nb.bias).masked_fill(nb.actions.logical_not(), -1e30f).amax(1).contiguous();
@@ -208,8 +213,7 @@ struct Trainer {
     }
     std::vector<size_t> order(b);
     for (size_t k = 0; k < b; ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t z) { return s[a].available.size() < s[z].available.size(); });
+    sort_by_size(s, order);
     Half half[2];
     for (size_t i = 0; i < b; ++i) half[i % 2].idx.push_back(order[i]);
     auto run = [&](Half& h) { run_half(h, s, sn, pos, has_next, target); };
@@ -271,11 +275,13 @@ struct Trainer {
   }
 
   // --- checkpoints: everything needed to continue exactly where the run stopped ---------------
+  // The settings in the model files' words and order, so checkpoints of earlier builds still resume.
   Json config_json() const {
-    return {{"n", c.n},         {"preset", c.preset},     {"seed", c.seed},           {"case", c.scenario_case},
-            {"epsilon0", c.epsilon0}, {"epsilon_decay", c.epsilon_decay}, {"epsilon_min", c.epsilon_min},
-            {"gamma", c.gamma}, {"lr", c.learning_rate},  {"batch", c.batch_size},    {"replay", c.replay_capacity},
-            {"penalty", c.penalty}, {"hidden", c.hidden}, {"heads", c.heads},         {"threads", c.threads}};
+    Json j = {{"n", c.n}, {"preset", c.preset}, {"seed", c.seed}};
+    const Json settings = train_settings_to_json(c);  // named: items() of a temporary would dangle
+    for (const auto& [key, value] : settings.items()) j[key] = value;
+    j["hidden"] = c.hidden, j["heads"] = c.heads, j["threads"] = c.threads;
+    return j;
   }
 
   void save_checkpoint(const std::string& path, double wall_s) {

@@ -21,12 +21,6 @@ void read_architecture(JsonObjectReader& r, DqnModelInfo& m) {
   m.heads = static_cast<int>(r.integer("heads", 1, 64));
 }
 
-Json settings_to_json(const TrainSettings& s) {
-  return {{"case", s.scenario_case}, {"epsilon0", s.epsilon0}, {"epsilon_decay", s.epsilon_decay},
-          {"epsilon_min", s.epsilon_min}, {"gamma", s.gamma}, {"lr", s.learning_rate},
-          {"batch", s.batch_size}, {"replay", s.replay_capacity}, {"penalty", s.penalty}};
-}
-
 // The same ranges `aeos train` enforces (find_error_in_train_settings), reported at the key.
 TrainSettings read_settings(JsonObjectReader& r) {
   TrainSettings s;
@@ -62,6 +56,12 @@ void read_training(JsonObjectReader& r, DqnModelInfo& m, const char* n_key) {
 
 int preset_feature_count(const std::string& preset) { return preset == "paper" ? 3 : 0; }
 
+Json train_settings_to_json(const TrainSettings& s) {
+  return {{"case", s.scenario_case}, {"epsilon0", s.epsilon0}, {"epsilon_decay", s.epsilon_decay},
+          {"epsilon_min", s.epsilon_min}, {"gamma", s.gamma}, {"lr", s.learning_rate},
+          {"batch", s.batch_size}, {"replay", s.replay_capacity}, {"penalty", s.penalty}};
+}
+
 std::string unknown_preset_message(const std::string& preset) {
   return "unknown preset '" + preset + "' (known: paper)";
 }
@@ -76,7 +76,7 @@ Json model_meta_to_json(const DqnModelInfo& i) {
            {{"n", i.train_n},
             {"episodes", i.train_episodes},
             {"seed", i.train_seed},
-            {"settings", settings_to_json(i.settings)},
+            {"settings", train_settings_to_json(i.settings)},
             {"wall_s", i.train_wall_s},
             {"final_loss", i.final_loss},
             {"commit", i.commit}}}};
@@ -109,7 +109,7 @@ Json manifest_to_json(const std::vector<ManifestEntry>& models) {
                     {"train_n", i.train_n},
                     {"episodes", i.train_episodes},
                     {"seed", i.train_seed},
-                    {"settings", settings_to_json(i.settings)},
+                    {"settings", train_settings_to_json(i.settings)},
                     {"wall_s", i.train_wall_s},
                     {"final_loss", i.final_loss},
                     {"commit", i.commit}});

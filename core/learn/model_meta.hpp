@@ -26,6 +26,8 @@ struct SettingError {
   std::string key, message;
 };
 std::optional<SettingError> find_error_in_train_settings(const TrainSettings& s);
+/// The settings as JSON ("case", "epsilon0", ..., "penalty"): model files, the manifest and checkpoints.
+Json train_settings_to_json(const TrainSettings& s);
 
 /// The "aeos_meta" record of a model file.
 Json model_meta_to_json(const DqnModelInfo& info);
