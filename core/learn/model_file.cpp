@@ -8,8 +8,6 @@
 
 namespace aeos::learn {
 
-bool is_known_preset(const std::string& preset) { return preset_feature_count(preset) > 0; }
-
 FeatureSet preset_features(const std::string& preset) {
   if (preset == "paper") return FeatureSet::kPaper;
   throw InputError(unknown_preset_message(preset));

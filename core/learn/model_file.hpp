@@ -11,7 +11,6 @@
 namespace aeos::learn {
 
 FeatureSet preset_features(const std::string& preset);  ///< throws InputError for unknown presets
-bool is_known_preset(const std::string& preset);
 
 /// Writes the model through a temporary file and rename.
 void save_model(const std::string& path, QNetwork& net, const DqnModelInfo& info);
